@@ -30,6 +30,9 @@ file(GLOB strategy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/str
 add_library(frictionlab
   src/model/parameter_table.cpp
   src/model/actuator.cpp
+  src/model/inputs.cpp
+  src/model/scenarios.cpp
+  src/model/tracking.cpp
   src/model/oscillator.cpp
   src/model/observer.cpp
   src/model/linearisation.cpp

@@ -3,6 +3,9 @@
 // order, eq. 3, or first-order degraded, eq. 4), end-of-strokes and load.
 #pragma once
 
+#include <algorithm>
+
+#include "frictionlab/inputs.hpp"
 #include "frictionlab/parameters.hpp"
 #include "frictionlab/system.hpp"
 
@@ -11,6 +14,10 @@ namespace frictionlab {
 enum class JackModel { second_order, first_order };
 
 JackModel parse_jack_model(const std::string& text);
+
+// The command and the load as functions of time, from their shapes.
+InputSignal command_signal(const ActuatorParameters& p);
+InputSignal load_signal(const ActuatorParameters& p);
 const char* to_string(JackModel model);
 
 // Where each state lives in the state vector; -1 when the state is absent
@@ -41,7 +48,8 @@ class Actuator : public FrictionSystem {
   std::vector<double> state_scales() const override;
   void initial_state(double* y) const override;
   double t_end_s() const override { return p_.t_end_s; }
-  std::vector<double> input_discontinuities_s() const override { return {p_.command_time_s}; }
+  // The corners of the command and of the load, merged.
+  std::vector<double> input_discontinuities_s() const override { return corners_s_; }
 
   bool has_inertia() const override { return model_ == JackModel::second_order; }
   std::size_t position_index() const override { return static_cast<std::size_t>(layout_.position_m); }
@@ -62,7 +70,9 @@ class Actuator : public FrictionSystem {
   std::unique_ptr<DaeSystem> dae_form() const override;
 
   // The signal chain, exposed for tests and for root functions.
-  double command_m(Instant at) const;
+  double command_m(Instant at) const { return command_.value(at.t_s, command_piece_[piece_index(at)]); }
+  const InputSignal& command() const { return command_; }
+  const InputSignal& load() const { return load_; }
   // Servo-amplifier output before the saturation (A).
   double unsaturated_current_A(Instant at, const double* y, double velocity_m_per_s) const;
   double current_A(Instant at, const double* y, double velocity_m_per_s) const;
@@ -80,7 +90,7 @@ class Actuator : public FrictionSystem {
   // rows, shared by the ODE form (rates) and the DAE form (its residual).
   void signal_chain_rates(Instant at, const double* y, double velocity_m_per_s, double load_pressure_Pa,
                           double* dydt) const;
-  double load_N(double position_m) const;        // FR
+  double load_N(Instant at, double position_m) const;  // FR
 
  private:
   ActuatorParameters p_;
@@ -90,6 +100,14 @@ class Actuator : public FrictionSystem {
   double gl_;   // leakage coefficient GL
   double ceq_;  // A^2/GP + CJ
   bool incompressible_;
+  void merge_corners();
+  InputSignal command_, load_;
+  std::vector<double> corners_s_;
+  // Which piece of the command and of the load each input segment is in.
+  std::vector<int> command_piece_, load_piece_;
+  std::size_t piece_index(Instant at) const {
+    return static_cast<std::size_t>(std::clamp(at.input_segment, 0, static_cast<int>(corners_s_.size())));
+  }
 };
 
 }  // namespace frictionlab

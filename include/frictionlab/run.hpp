@@ -11,6 +11,7 @@
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
 #include "frictionlab/strategy.hpp"
+#include "frictionlab/tracking.hpp"
 
 namespace frictionlab {
 
@@ -25,6 +26,7 @@ struct RunSpec {
   std::string method = "borello-fixed";
   StrategySettings settings;
   double dt_out_s = 1e-4;
+  std::string scenario;  // the named scenario the actuator's inputs came from; empty if none
 };
 
 // Applies NAME=VALUE to the parameter set of the chosen system.
@@ -51,6 +53,9 @@ nlohmann::json parameters_json(const RunSpec& spec);
 // The settings that set the method's accuracy ({"step_s"} or {"rtol", "atol"})
 // and its own parameters.
 nlohmann::json accuracy_json(const RunSpec& spec);
+
+// Stick-slip transitions and lost motion at the command's reversals (actuator).
+TrackingMetrics tracking_of(const RunSpec& spec, const std::vector<ModeEvent>& events);
 
 nlohmann::json summary_json(const RunSpec& spec, const FrictionSystem& system, const RunOutcome& outcome);
 

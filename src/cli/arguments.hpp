@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "frictionlab/parameters.hpp"
+#include "frictionlab/scenarios.hpp"
 #include "frictionlab/strategy.hpp"
 
 namespace frictionlab::cli {
@@ -66,6 +67,15 @@ inline std::string methods_help() {
     for (const MethodParameter& p : m.parameters)
       s << "      " << p.option << " V    " << p.meaning << " (" << p.name << ", default " << p.default_value << ")\n";
   }
+  return s.str();
+}
+
+// The named scenarios with their one-line summaries.
+inline std::string scenarios_help() {
+  std::ostringstream s;
+  s << "scenarios (--scenario NAME; docs/model.md, \"Scenarios\"):\n";
+  for (const Scenario& sc : scenarios())
+    s << "  " << sc.name << std::string(sc.name.size() < 16 ? 16 - sc.name.size() : 1, ' ') << sc.summary << "\n";
   return s.str();
 }
 

@@ -7,6 +7,7 @@
 #include "frictionlab/io.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
+#include "frictionlab/scenarios.hpp"
 
 namespace frictionlab::cli {
 namespace {
@@ -30,6 +31,7 @@ const char* kHelp =
     "  --dq-jacobian                  event-ida: difference-quotient Jacobian instead of the analytic one\n"
     "  --max-steps N                  adaptive methods: internal steps allowed between two outputs\n"
     "                                 or events (default 200000)\n"
+    "  --scenario NAME                actuator inputs from a named scenario (below), applied first\n"
     "  --set NAME=VALUE               set a parameter (repeatable; 'frictionlab parameters' lists them)\n"
     "  --config FILE                  TOML file of NAME = VALUE lines, applied before --set\n"
     "  --out FILE.csv                 trajectory on the output grid\n"
@@ -49,7 +51,7 @@ int simulate_command(int argc, char** argv) {
   while (!args.done()) {
     std::string option = args.next();
     if (option == "--help" || option == "-h") {
-      std::cout << kHelp << "\n" << methods_help();
+      std::cout << kHelp << "\n" << methods_help() << "\n" << scenarios_help();
       return 0;
     }
     if (is_option(option, "--system")) {
@@ -83,6 +85,8 @@ int simulate_command(int argc, char** argv) {
         throw InputError("--dt-out is out of range; allowed: >= 0 (0 = every step), finite");
     } else if (is_option(option, "--set")) {
       assignments.push_back(args.value_of(option));
+    } else if (is_option(option, "--scenario")) {
+      spec.scenario = find_scenario(args.value_of(option)).name;
     } else if (is_option(option, "--config")) {
       config = args.value_of(option);
     } else if (is_option(option, "--out")) {
@@ -92,6 +96,12 @@ int simulate_command(int argc, char** argv) {
     } else {
       throw InputError("simulate: unknown option '" + option + "'; see 'frictionlab simulate --help'");
     }
+  }
+  if (!spec.scenario.empty()) {
+    if (spec.system != SystemKind::actuator)
+      throw InputError("--scenario " + spec.scenario + ": scenarios set the actuator's inputs; --system is " +
+                       (spec.system == SystemKind::oscillator ? "oscillator" : "other"));
+    apply_scenario(spec.actuator, find_scenario(spec.scenario));
   }
   if (config) apply_config_file(spec, *config);
   for (const auto& assignment : assignments) {

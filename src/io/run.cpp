@@ -79,6 +79,12 @@ nlohmann::json accuracy_json(const RunSpec& spec) {
   return accuracy;
 }
 
+TrackingMetrics tracking_of(const RunSpec& spec, const std::vector<ModeEvent>& events) {
+  std::vector<InputSignal::Reversal> reversals;
+  if (spec.system == SystemKind::actuator) reversals = command_signal(spec.actuator).reversals(spec.actuator.t_end_s);
+  return tracking_metrics(reversals, events);
+}
+
 nlohmann::json summary_json(const RunSpec& spec, const FrictionSystem& system, const RunOutcome& outcome) {
   using nlohmann::json;
   const RunResult& r = outcome.result;
@@ -112,6 +118,20 @@ nlohmann::json summary_json(const RunSpec& spec, const FrictionSystem& system, c
       {"warnings", r.warnings},
       {"parameters", parameters_json(spec)},
   };
+  if (!spec.scenario.empty()) summary["scenario"] = spec.scenario;
+  if (spec.system == SystemKind::actuator) {
+    const TrackingMetrics tracking = tracking_of(spec, outcome.trajectory.events);
+    json reversals = json::array(), lost = json::array();
+    for (std::size_t i = 0; i < tracking.reversals.size(); ++i) {
+      reversals.push_back(tracking.reversals[i].t_s);
+      lost.push_back(std::isfinite(tracking.lost_motion_s[i]) ? json(tracking.lost_motion_s[i]) : json(nullptr));
+    }
+    summary["tracking"] = {{"stick_slip_transitions", tracking.stick_slip_transitions},
+                           {"command_reversals_s", reversals},
+                           {"lost_motion_s", lost},
+                           {"mean_lost_motion_s", std::isfinite(mean_lost_motion_s(tracking))
+                                                      ? json(mean_lost_motion_s(tracking)) : json(nullptr)}};
+  }
   return summary;
 }
 

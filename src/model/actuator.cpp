@@ -15,6 +15,49 @@ const char* to_string(JackModel model) {
   return model == JackModel::second_order ? "second-order" : "first-order";
 }
 
+InputSignal command_signal(const ActuatorParameters& p) {
+  switch (p.command_shape) {
+    case CommandShape::step: return InputSignal::step(p.command_time_s, 0.0, p.command_step_m);
+    case CommandShape::ramp: return InputSignal::ramp(p.command_time_s, 0.0, p.command_rate_m_per_s, p.command_step_m);
+    case CommandShape::sine:
+      return InputSignal::sine(p.command_time_s, p.command_offset_m, p.command_amplitude_m, p.command_frequency_Hz,
+                               p.command_frequency_Hz, p.t_end_s);
+    case CommandShape::chirp:
+      return InputSignal::sine(p.command_time_s, p.command_offset_m, p.command_amplitude_m, p.command_frequency_Hz,
+                               p.command_frequency_end_Hz, p.t_end_s);
+    case CommandShape::table: return InputSignal::table(p.command_table);
+  }
+  return InputSignal::constant(0.0);
+}
+
+InputSignal load_signal(const ActuatorParameters& p) {
+  switch (p.load_shape) {
+    case LoadShape::constant: return InputSignal::constant(p.load_force_N);
+    case LoadShape::ramp:
+      return InputSignal::ramp(p.load_time_s, p.load_force_N, p.load_rate_N_per_s, p.load_force_N + p.load_amplitude_N);
+    case LoadShape::sine:
+      // From t = 0, as the contract writes it: no corner.
+      return InputSignal::periodic(p.load_force_N, p.load_amplitude_N, p.load_frequency_Hz);
+    case LoadShape::table: return InputSignal::table(p.load_table);
+  }
+  return InputSignal::constant(0.0);
+}
+
+namespace {
+
+// The pieces of every input a segment index stands for: segment k is after
+// the k-th merged corner, and each input is in the piece after as many of its
+// own corners as lie at or before that one.
+std::vector<int> pieces_of(const InputSignal& input, const std::vector<double>& merged) {
+  const std::vector<double>& own = input.corners_s();
+  std::vector<int> pieces(merged.size() + 1, 0);
+  for (std::size_t k = 1; k <= merged.size(); ++k)
+    pieces[k] = static_cast<int>(std::upper_bound(own.begin(), own.end(), merged[k - 1]) - own.begin());
+  return pieces;
+}
+
+}  // namespace
+
 Actuator::Actuator(const ActuatorParameters& parameters, JackModel model)
     : p_(parameters), model_(model) {
   validate(p_);
@@ -27,6 +70,10 @@ Actuator::Actuator(const ActuatorParameters& parameters, JackModel model)
   gl_ = leakage_coefficient(p_);
   ceq_ = equivalent_damping(p_);
 
+  command_ = command_signal(p_);
+  load_ = load_signal(p_);
+  merge_corners();
+
   int next = 0;
   layout_.spool_m = next++;
   layout_.spool_velocity_m_per_s = next++;
@@ -35,6 +82,16 @@ Actuator::Actuator(const ActuatorParameters& parameters, JackModel model)
   if (model_ == JackModel::second_order) layout_.velocity_m_per_s = next++;
   if (!incompressible_) layout_.load_pressure_Pa = next++;
   layout_.size = next;
+}
+
+
+void Actuator::merge_corners() {
+  corners_s_ = command_.corners_s();
+  corners_s_.insert(corners_s_.end(), load_.corners_s().begin(), load_.corners_s().end());
+  std::sort(corners_s_.begin(), corners_s_.end());
+  corners_s_.erase(std::unique(corners_s_.begin(), corners_s_.end()), corners_s_.end());
+  command_piece_ = pieces_of(command_, corners_s_);
+  load_piece_ = pieces_of(load_, corners_s_);
 }
 
 std::vector<std::string> Actuator::state_names() const {
@@ -61,10 +118,6 @@ std::vector<double> Actuator::state_scales() const {
 }
 
 void Actuator::initial_state(double* y) const { std::fill(y, y + state_size(), 0.0); }
-
-double Actuator::command_m(Instant at) const {
-  return at.input_segment >= 1 ? p_.command_step_m : 0.0;
-}
 
 double Actuator::unsaturated_current_A(Instant at, const double* y, double velocity_m_per_s) const {
   const double error_m = command_m(at) - y[layout_.position_m];
@@ -130,15 +183,15 @@ double Actuator::blocked_force_N(double spool_m) const {
   return p_.piston_area_m2 * p_.flow_gain_m2_per_s * spool_m / gp_;
 }
 
-double Actuator::load_N(double position_m) const {
-  return p_.load_force_N + p_.load_stiffness_N_per_m * position_m;
+double Actuator::load_N(Instant at, double position_m) const {
+  return load_.value(at.t_s, load_piece_[piece_index(at)]) + p_.load_stiffness_N_per_m * position_m;
 }
 
-double Actuator::active_force_N(Instant, const double* y) const {
+double Actuator::active_force_N(Instant at, const double* y) const {
   const double x = y[layout_.position_m];
-  if (model_ == JackModel::first_order) return blocked_force_N(y[layout_.spool_m]) - load_N(x);
+  if (model_ == JackModel::first_order) return blocked_force_N(y[layout_.spool_m]) - load_N(at, x);
   const double v = y[layout_.velocity_m_per_s];
-  return p_.piston_area_m2 * load_pressure_Pa(y, v) - load_N(x) - p_.viscous_coefficient_N_s_per_m * v;
+  return p_.piston_area_m2 * load_pressure_Pa(y, v) - load_N(at, x) - p_.viscous_coefficient_N_s_per_m * v;
 }
 
 void Actuator::rates(Instant at, const double* y, double friction_N, double* dydt) const {

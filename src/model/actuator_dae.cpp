@@ -36,10 +36,10 @@ void ActuatorDae::make_consistent(Instant, double* y) const {
   if (incompressible_) y[pressure_] = ode_.load_pressure_Pa(y, y[velocity_index()]);
 }
 
-double ActuatorDae::active_force_N(Instant, const double* y) const {
+double ActuatorDae::active_force_N(Instant at, const double* y) const {
   const ActuatorParameters& p = ode_.parameters();
   const double v = y[velocity_index()];
-  return p.piston_area_m2 * y[pressure_] - ode_.load_N(y[position_index()]) - p.viscous_coefficient_N_s_per_m * v;
+  return p.piston_area_m2 * y[pressure_] - ode_.load_N(at, y[position_index()]) - p.viscous_coefficient_N_s_per_m * v;
 }
 
 void ActuatorDae::rates(Instant at, const double* y, double friction_N, double* dydt) const {

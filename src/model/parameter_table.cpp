@@ -48,10 +48,23 @@ struct Field {
 };
 
 using A = ActuatorParameters;
+// The actuator's parameters that take text, not a number.
+const std::vector<std::string> kActuatorTextFields = {"flow_law", "command_shape", "command_table_file", "load_shape",
+                                                      "load_table_file"};
+std::string text_field_names() {
+  std::string names;
+  for (const auto& name : kActuatorTextFields) names += ", " + name;
+  return names;
+}
 const std::vector<Field<A>>& actuator_fields() {
   static const std::vector<Field<A>> fields = {
       {"command_step_m", &A::command_step_m, kFinite},
       {"command_time_s", &A::command_time_s, kNonNegative},
+      {"command_rate_m_per_s", &A::command_rate_m_per_s, kPositive},
+      {"command_offset_m", &A::command_offset_m, kFinite},
+      {"command_amplitude_m", &A::command_amplitude_m, kFinite},
+      {"command_frequency_Hz", &A::command_frequency_Hz, kPositive},
+      {"command_frequency_end_Hz", &A::command_frequency_end_Hz, kPositive},
       {"t_end_s", &A::t_end_s, kPositive},
       {"amplifier_gain_A_per_m", &A::amplifier_gain_A_per_m, kPositive},
       {"integral_gain_A_per_m_s", &A::integral_gain_A_per_m_s, kNonNegative},
@@ -75,6 +88,10 @@ const std::vector<Field<A>>& actuator_fields() {
       {"stroke_limit_m", &A::stroke_limit_m, kPositive},
       {"load_force_N", &A::load_force_N, kFinite},
       {"load_stiffness_N_per_m", &A::load_stiffness_N_per_m, kNonNegative},
+      {"load_time_s", &A::load_time_s, kNonNegative},
+      {"load_rate_N_per_s", &A::load_rate_N_per_s, kPositive},
+      {"load_amplitude_N", &A::load_amplitude_N, kFinite},
+      {"load_frequency_Hz", &A::load_frequency_Hz, kPositive},
   };
   return fields;
 }
@@ -220,9 +237,20 @@ double equivalent_damping(const ActuatorParameters& p) {
 
 bool incompressible(const ActuatorParameters& p) { return std::isinf(p.bulk_modulus_Pa); }
 
+static void check_table(const std::vector<InputPoint>& table, const std::string& file, const char* shape_field,
+                 const char* file_field) {
+  if (table.empty())
+    throw InputError(std::string(shape_field) + " = table needs " + file_field + " (a CSV file); none is set");
+  const std::string problem = input_table_problem(table);
+  if (!problem.empty()) throw InputError(std::string(file_field) + ": '" + file + "': " + problem);
+}
+
 void validate(const ActuatorParameters& p) {
   check_ranges(p, actuator_fields());
   check_friction_pair(p.static_friction_N, p.dynamic_friction_N);
+  if (p.command_shape == CommandShape::table)
+    check_table(p.command_table, p.command_table_file, "command_shape", "command_table_file");
+  if (p.load_shape == LoadShape::table) check_table(p.load_table, p.load_table_file, "load_shape", "load_table_file");
 }
 
 void validate(const OscillatorParameters& p) {
@@ -233,6 +261,10 @@ void validate(const OscillatorParameters& p) {
 std::vector<ParameterInfo> describe(const ActuatorParameters& p) {
   auto out = describe_fields(p, actuator_fields());
   out.push_back({"flow_law", "linear or orifice", p.flow_law == FlowLaw::linear ? "linear" : "orifice"});
+  out.push_back({"command_shape", "step, ramp, sine, chirp or table", to_string(p.command_shape)});
+  out.push_back({"command_table_file", "a CSV file t_s,command_m", p.command_table_file});
+  out.push_back({"load_shape", "constant, ramp, sine or table", to_string(p.load_shape)});
+  out.push_back({"load_table_file", "a CSV file t_s,load_N", p.load_table_file});
   return out;
 }
 
@@ -250,7 +282,25 @@ void set_parameter(ActuatorParameters& p, const std::string& name, const std::st
       throw InputError("flow_law: '" + text + "' is unknown; allowed: linear, orifice");
     return;
   }
-  const auto& f = find_field(actuator_fields(), name, ", flow_law");
+  if (name == "command_shape") {
+    p.command_shape = parse_command_shape(text);
+    return;
+  }
+  if (name == "load_shape") {
+    p.load_shape = parse_load_shape(text);
+    return;
+  }
+  if (name == "command_table_file") {
+    p.command_table = read_input_table(name, text, "command_m");
+    p.command_table_file = text;
+    return;
+  }
+  if (name == "load_table_file") {
+    p.load_table = read_input_table(name, text, "load_N");
+    p.load_table_file = text;
+    return;
+  }
+  const auto& f = find_field(actuator_fields(), name, text_field_names());
   assign(p, f, parse_number(name, text));
 }
 
@@ -260,7 +310,10 @@ void set_parameter(OscillatorParameters& p, const std::string& name, const std::
 }
 
 void set_parameter(ActuatorParameters& p, const std::string& name, double value) {
-  assign(p, find_field(actuator_fields(), name, ", flow_law"), value);
+  for (const std::string& text_field : kActuatorTextFields)
+    if (name == text_field)
+      throw InputError(name + " = " + format_value(value) + " is a number; " + name + " takes text (see --help)");
+  assign(p, find_field(actuator_fields(), name, text_field_names()), value);
 }
 
 void set_parameter(OscillatorParameters& p, const std::string& name, double value) {

@@ -68,10 +68,14 @@ RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, 
   }
   const long step_count = std::max(1L, static_cast<long>(steps_needed));
 
-  // An input discontinuity applies from the first step at or after it.
+  // An input corner applies from the first step at or after it; one after
+  // t_end_s never does.
+  std::vector<double> corners = system.input_discontinuities_s();
+  std::sort(corners.begin(), corners.end());
   std::vector<long> jump_steps;
-  for (double tau : system.input_discontinuities_s())
-    jump_steps.push_back(static_cast<long>(std::min(std::ceil(tau / h - 1e-9), steps_needed)));
+  for (double tau : corners)
+    if (tau <= t_end) jump_steps.push_back(static_cast<long>(std::max(0.0, std::min(std::ceil(tau / h - 1e-9), steps_needed))));
+  std::size_t jumps_passed = 0;
 
   const std::vector<double>& wanted = observer.output_times();
   const bool every_step = wanted.empty();
@@ -85,9 +89,8 @@ RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, 
 
   for (long k = 0; k <= step_count; ++k) {
     const double t = k == step_count ? t_end : static_cast<double>(k) * h;
-    int segment = 0;
-    for (long jump : jump_steps) segment += k >= jump ? 1 : 0;
-    const Instant at{t, segment};
+    while (jumps_passed < jump_steps.size() && k >= jump_steps[jumps_passed]) ++jumps_passed;
+    const Instant at{t, static_cast<int>(jumps_passed)};
 
     FrictionDecision decision = scheme.decide(system, at, y.data(), at_stop, dydt.data(), result.stats.rhs_evals);
 

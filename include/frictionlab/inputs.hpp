@@ -1,0 +1,75 @@
+// The actuator's inputs as functions of time: the position command and the
+// external load. Each is smooth between known corners (a step, the ends of a
+// ramp, the start of a sine, every row of a table), and every strategy stops or
+// re-evaluates exactly at a corner, as it does at the Figure 3 step.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace frictionlab {
+
+enum class CommandShape { step, ramp, sine, chirp, table };
+enum class LoadShape { constant, ramp, sine, table };
+
+const char* to_string(CommandShape shape);
+const char* to_string(LoadShape shape);
+// Throws InputError naming the field and the allowed shapes.
+CommandShape parse_command_shape(const std::string& text);
+LoadShape parse_load_shape(const std::string& text);
+
+// One row of a recorded input: a time and a value (m or N).
+struct InputPoint {
+  double t_s;
+  double value;
+};
+
+// Reads a CSV table whose header is exactly "t_s,<value_column>": at least two
+// rows, finite numbers, strictly increasing times. Throws InputError naming the
+// field, the file, the row (1 = the header) and the problem.
+std::vector<InputPoint> read_input_table(const std::string& field, const std::string& path,
+                                         const std::string& value_column);
+// The same checks for a table given in memory; "" when it is good, else the problem.
+std::string input_table_problem(const std::vector<InputPoint>& points);
+
+// A piecewise-smooth function of time. Its corners are the times where the
+// value or its slope may jump; piece k is the interval after the k-th corner
+// (piece 0 before the first), so a strategy that counts the corners it has
+// passed evaluates the left or the right limit at a corner exactly.
+class InputSignal {
+ public:
+  static InputSignal constant(double value);
+  static InputSignal step(double time_s, double before, double after);
+  // From `from` at start_s, at rate_per_s (> 0) towards `to`, then held.
+  static InputSignal ramp(double start_s, double from, double rate_per_s, double to);
+  // offset before start_s, then offset + amplitude sin(phase), the frequency
+  // swept linearly from start_Hz at start_s to end_Hz at end_s (a sine when equal).
+  static InputSignal sine(double start_s, double offset, double amplitude, double start_Hz, double end_Hz,
+                          double end_s);
+  // offset + amplitude sin(2 pi f t) at every t: no corner.
+  static InputSignal periodic(double offset, double amplitude, double frequency_Hz);
+  // Piecewise linear through the rows, held before the first and after the last.
+  static InputSignal table(std::vector<InputPoint> points);
+
+  const std::vector<double>& corners_s() const { return corners_; }
+  double value(double t_s, int piece) const;
+  // Where the input stops moving one way and starts moving the other, ascending,
+  // up to end_s: a sine's extrema; a table's rows where the slope changes sign
+  // (after a hold, the row where the new direction starts).
+  struct Reversal {
+    double t_s;
+    int direction;  // +1: rising after it, -1: falling
+  };
+  std::vector<Reversal> reversals(double end_s) const;
+
+ private:
+  enum class Kind { constant, step, ramp, sine, table };
+  Kind kind_ = Kind::constant;
+  std::vector<double> corners_;
+  double start_s_ = 0.0, from_ = 0.0, to_ = 0.0, rate_ = 0.0;  // step, ramp
+  double amplitude_ = 0.0, start_Hz_ = 0.0, sweep_Hz_per_s_ = 0.0;  // sine
+  bool always_on_ = false;                                          // periodic
+  std::vector<InputPoint> points_;                                  // table
+};
+
+}  // namespace frictionlab
