@@ -53,6 +53,8 @@ class InputSignal {
 
   const std::vector<double>& corners_s() const { return corners_; }
   double value(double t_s, int piece) const;
+  // The right limit at t_s (every corner at or before it passed).
+  double value_at(double t_s) const;
   // Where the input stops moving one way and starts moving the other, ascending,
   // up to end_s: a sine's extrema; a table's rows where the slope changes sign
   // (after a hold, the row where the new direction starts).

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frictionlab/run.hpp"
+#include "frictionlab/scenarios.hpp"
 
 namespace frictionlab {
 
@@ -20,6 +21,8 @@ constexpr long kMaxJobs = 256;
 
 struct SweepConfig {
   std::vector<SystemKind> systems = {SystemKind::actuator, SystemKind::oscillator};
+  // Named scenarios the actuator runs (the oscillator runs its own release once).
+  std::vector<std::string> scenarios = scenario_names();
   std::vector<JackModel> models = {JackModel::second_order, JackModel::first_order};
   std::vector<std::string> methods = strategy_names();  // every registered method
   // Jack mass (actuator) or block mass (oscillator), kg; the Figure 3 masses included.
@@ -33,6 +36,9 @@ struct SweepConfig {
   // not given here takes its registered default.
   std::map<std::string, std::vector<double>> method_parameter_axes;
   ActuatorParameters actuator;      // every other parameter, pinned by --set or the config
+  // The actuator assignments of --set and the config, replayed after each
+  // scenario's own settings so that they override them (NAME, VALUE as text).
+  std::vector<std::pair<std::string, std::string>> actuator_settings;
   OscillatorParameters oscillator;
   double dt_out_s = 1e-4;
   double reference_rtol = 1e-12;    // the reference: event-cvode at this rtol (= atol fraction)
@@ -46,7 +52,7 @@ std::vector<double> ladder_of(const SweepConfig& config, const MethodInfo& metho
 // The values a method parameter takes under this config.
 std::vector<double> axis_of(const SweepConfig& config, const MethodParameter& parameter);
 
-// Reads a TOML sweep config: keys systems, models, methods, masses, bulk_moduli,
+// Reads a TOML sweep config: keys systems, scenarios, models, methods, masses, bulk_moduli,
 // fixed_steps, rtols (arrays; "inf" for incompressible), one array per method
 // parameter by its name (e.g. karnopp_band_m_per_s), repeats, jobs, dt_out_s,
 // reference_rtol, cache_dir, and a [parameters] table with the contract's names.
@@ -54,7 +60,7 @@ void apply_sweep_config_file(SweepConfig& config, const std::string& path);
 
 // One unit of work: a pure function of these settings (its reference included).
 struct SweepCase {
-  RunSpec spec;
+  RunSpec spec;                   // spec.scenario: the scenario's name (empty for the oscillator)
   double mass_kg;
   double bulk_modulus_Pa;
   std::string accuracy_setting;   // "h=1e-05" or "rtol=1e-08"
@@ -84,7 +90,11 @@ struct SweepRow {
   double err_linf_m = NAN, err_rms_m = NAN, err_final_m = NAN;
   double event_time_err_s = NAN;
   long events_matched = 0, events_missed = 0, events_spurious = 0;
-  double static_error_m = NAN;
+  double static_error_m = NAN;  // the command at t_end_s minus the final position (actuator)
+  // At the command's reversals (tracking.hpp): counts, and the lost motion's
+  // mean and largest difference to the reference's.
+  long stick_slip_transitions = 0, reversals = 0;
+  double lost_motion_mean_s = NAN, lost_motion_err_s = NAN;
   double model_err_linf_m = NAN;  // first-order rows: against the second-order reference
   double wall_s = NAN;
   SolverStats stats;

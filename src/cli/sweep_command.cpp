@@ -27,6 +27,7 @@ const char* kHelp =
     "\n"
     "  --config FILE.toml        select subsets and pin parameters (see docs/results.md)\n"
     "  --systems LIST            actuator,oscillator\n"
+    "  --scenarios LIST          the actuator's named scenarios (default all; see 'simulate --help')\n"
     "  --models LIST             second-order,first-order\n"
     "  --methods LIST            any of the methods below (default all)\n"
     "  --masses LIST             kg (default 1e-3,1e-2,0.1,1,10,100,1000,1e4)\n"
@@ -87,7 +88,7 @@ int sweep_command(int argc, char** argv) {
       out_path = args.value_of(option);
     else {
       const std::string name = option.substr(0, option.find('='));
-      static const char* known[] = {"--systems", "--models", "--methods", "--masses", "--bulk-moduli",
+      static const char* known[] = {"--systems", "--scenarios", "--models", "--methods", "--masses", "--bulk-moduli",
                                     "--steps", "--rtols", "--repeats", "--jobs", "--cache"};
       const bool is_known = std::any_of(std::begin(known), std::end(known), [&](const char* k) { return name == k; }) ||
                             method_parameter_option(name) != nullptr;
@@ -102,6 +103,10 @@ int sweep_command(int argc, char** argv) {
     if (option == "--systems") {
       config.systems.clear();
       for (const auto& s : split_list(value)) config.systems.push_back(parse_system_kind(s));
+    } else if (option == "--scenarios") {
+      config.scenarios.clear();
+      for (const auto& s : split_list(value)) config.scenarios.push_back(find_scenario(s).name);
+      if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
     } else if (option == "--models") {
       config.models.clear();
       for (const auto& s : split_list(value)) config.models.push_back(parse_jack_model(s));
@@ -133,13 +138,15 @@ int sweep_command(int argc, char** argv) {
     bool known = false;
     for (const auto& info : describe(config.actuator))
       if (info.name == name) known = true;
-    if (known)
+    if (known) {
       set_parameter(config.actuator, name, value);
-    else
+      config.actuator_settings.emplace_back(name, value);
+    } else
       set_parameter(config.oscillator, name, value);
   }
   validate(config.actuator);
   validate(config.oscillator);
+  plan_sweep(config);  // every scenario's parameters with the pins, checked before any work
   check_positive("--masses", config.masses_kg);
   check_positive("--bulk-moduli", config.bulk_moduli_Pa, true);
   // Every method, rung and parameter value is checked by the registry before any work.
@@ -176,7 +183,7 @@ int sweep_command(int argc, char** argv) {
   const std::size_t total = plan_sweep(config).cases.size();
   Progress progress("sweep", static_cast<long>(total));
   const SweepResult result = run_sweep(config, [&](const SweepRow& row) {
-    progress.step(row.sweep_case.spec.method + " " + row.sweep_case.accuracy_setting);
+    progress.step(row.sweep_case.spec.scenario + " " + row.sweep_case.spec.method + " " + row.sweep_case.accuracy_setting);
   });
   progress.finish();
   write_sweep_csv(csv.stream(), result.rows);

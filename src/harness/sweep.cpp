@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "frictionlab/linearisation.hpp"
+#include "frictionlab/parameter_table.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "reference_cache.hpp"
 
@@ -95,10 +96,21 @@ std::string setting_text(const std::map<std::string, double>& parameters) {
 
 }  // namespace
 
+// The actuator's parameters of one scenario: the pinned set, the scenario's
+// settings, then the user's own assignments again so that they win.
+static ActuatorParameters actuator_of(const SweepConfig& config, const std::string& scenario) {
+  ActuatorParameters p = config.actuator;
+  apply_scenario(p, find_scenario(scenario));
+  for (const auto& [name, value] : config.actuator_settings) set_parameter(p, name, value);
+  return p;
+}
+
 SweepPlan plan_sweep(const SweepConfig& config) {
   SweepPlan plan;
   std::map<std::pair<std::string, std::string>, long> excluded;
   for (SystemKind system : config.systems)
+    for (const std::string& scenario : system == SystemKind::actuator ? config.scenarios : std::vector<std::string>{""}) {
+    const ActuatorParameters actuator = system == SystemKind::actuator ? actuator_of(config, scenario) : config.actuator;
     for (JackModel model : config.models)
       for (const std::string& name : config.methods) {
         const MethodInfo& method = method_info(name);
@@ -138,7 +150,8 @@ SweepPlan plan_sweep(const SweepConfig& config) {
                 s.system = system;
                 s.model = model;
                 s.method = name;
-                s.actuator = config.actuator;
+                s.actuator = actuator;
+                s.scenario = scenario;
                 s.oscillator = config.oscillator;
                 s.dt_out_s = config.dt_out_s;
                 s.settings.method_parameters = parameters;
@@ -158,6 +171,7 @@ SweepPlan plan_sweep(const SweepConfig& config) {
               }
           }
       }
+    }
   for (const auto& [why, count] : excluded) plan.not_applicable.push_back({why.first, why.second, count});
   return plan;
 }
@@ -217,7 +231,14 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
   row.events_missed = m.missed;
   row.events_spurious = m.spurious;
   const double final_x = x.empty() ? NAN : x.back();
-  row.static_error_m = spec.system == SystemKind::actuator ? spec.actuator.command_step_m - final_x : final_x;
+  row.static_error_m = spec.system == SystemKind::actuator
+                           ? command_signal(spec.actuator).value_at(spec.actuator.t_end_s) - final_x
+                           : final_x;
+  const TrackingMetrics tracking = tracking_of(spec, outcome.trajectory.events);
+  row.stick_slip_transitions = tracking.stick_slip_transitions;
+  row.reversals = static_cast<long>(tracking.reversals.size());
+  row.lost_motion_mean_s = mean_lost_motion_s(tracking);
+  row.lost_motion_err_s = lost_motion_error_s(tracking, tracking_of(spec, reference->events));
 
   if (spec.system == SystemKind::actuator && spec.model == JackModel::first_order) {
     RunSpec second = spec;
@@ -260,8 +281,9 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
 }
 
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
-  out << "system,model,method,family,method_parameters,mass_kg,bulk_modulus_Pa,accuracy_setting,status,status_detail,err_linf_m,err_rms_m,err_final_m,"
-         "event_time_err_s,events_matched,events_missed,events_spurious,static_error_m,model_err_linf_m,wall_s,"
+  out << "system,scenario,model,method,family,method_parameters,mass_kg,bulk_modulus_Pa,accuracy_setting,status,status_detail,err_linf_m,err_rms_m,err_final_m,"
+         "event_time_err_s,events_matched,events_missed,events_spurious,static_error_m,stick_slip_transitions,reversals,"
+         "lost_motion_mean_s,lost_motion_err_s,model_err_linf_m,wall_s,"
          "steps,rhs_evals,rhs_evals_jacobian,jac_evals,root_evals,events,restarts,stiffness_ratio,"
          "fastest_eigenvalue_per_s,explicit_step_bound_s,reference_trust_m\n";
   auto num = [&](double x) {
@@ -280,13 +302,14 @@ void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
     const RunSpec& s = r.sweep_case.spec;
     const bool ran = r.status == RunStatus::ok || r.status == RunStatus::unstable;
     auto count = [&](long v) { return ran ? std::to_string(v) : std::string(); };
-    out << system_name(s.system) << ',' << to_string(s.model) << ',' << s.method << ','
+    out << system_name(s.system) << ',' << s.scenario << ',' << to_string(s.model) << ',' << s.method << ','
         << to_string(method_info(s.method).family) << ',' << r.sweep_case.method_setting << ','
         << num(r.sweep_case.mass_kg) << ',' << num(r.sweep_case.bulk_modulus_Pa) << ','
         << r.sweep_case.accuracy_setting << ',' << to_string(r.status) << ',' << quoted(r.status_detail) << ',' << num(r.err_linf_m) << ','
         << num(r.err_rms_m) << ',' << num(r.err_final_m) << ',' << num(r.event_time_err_s) << ','
         << count(r.events_matched) << ',' << count(r.events_missed) << ',' << count(r.events_spurious) << ','
-        << num(r.static_error_m) << ',' << num(r.model_err_linf_m) << ',' << num(r.wall_s) << ','
+        << num(r.static_error_m) << ',' << count(r.stick_slip_transitions) << ',' << count(r.reversals) << ','
+        << num(r.lost_motion_mean_s) << ',' << num(r.lost_motion_err_s) << ',' << num(r.model_err_linf_m) << ',' << num(r.wall_s) << ','
         << count(r.stats.steps) << ',' << count(r.stats.rhs_evals) << ',' << count(r.stats.rhs_evals_jacobian) << ','
         << count(r.stats.jacobian_evals) << ',' << count(r.stats.root_evals) << ',' << count(r.stats.events) << ','
         << count(r.stats.restarts) << ',' << num(r.stiffness_ratio) << ',' << num(r.fastest_eigenvalue_per_s) << ','
@@ -314,6 +337,12 @@ nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) 
     methods.push_back({{"name", m.name}, {"family", to_string(m.family)}, {"accuracy_knob", m.accuracy.name},
                        {"ladder", list(ladder_of(config, m))}, {"parameters", parameters}});
   }
+  json scenarios = json::array();
+  for (const std::string& name : config.scenarios) {
+    json settings = json::object();
+    for (const auto& [key, value] : find_scenario(name).settings) settings[key] = value;
+    scenarios.push_back({{"name", name}, {"settings", settings}});
+  }
   json systems = json::array(), models = json::array();
   for (auto s : config.systems) systems.push_back(s == SystemKind::actuator ? "actuator" : "oscillator");
   for (auto m : config.models) models.push_back(to_string(m));
@@ -326,6 +355,7 @@ nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) 
       {"environment", environment_json()},
       {"config",
        {{"systems", systems},
+        {"scenarios", scenarios},
         {"models", models},
         {"methods", methods},
         {"masses_kg", list(config.masses_kg)},

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 
 #include <toml++/toml.h>
 
@@ -31,16 +32,26 @@ std::vector<std::string> strings(const toml::array& array, const std::string& ke
   return out;
 }
 
+// Applies the table to p; each assignment also goes to `settings` as text
+// when given (the actuator's, replayed after every scenario's own).
 template <class P>
-void apply_parameters(P& p, const toml::table& table, const std::string& section) {
+void apply_parameters(P& p, const toml::table& table, const std::string& section,
+                      std::vector<std::pair<std::string, std::string>>* settings = nullptr) {
   for (const auto& [key, node] : table) {
     const std::string name(key.str());
-    if (auto x = node.template value<double>())
+    std::string text;
+    if (auto x = node.template value<double>()) {
       set_parameter(p, name, *x);
-    else if (auto text = node.template value<std::string>())
-      set_parameter(p, name, *text);
-    else
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.17g", *x);
+      text = buffer;
+    } else if (auto given = node.template value<std::string>()) {
+      set_parameter(p, name, *given);
+      text = *given;
+    } else {
       throw InputError("sweep config [" + section + "]: " + name + " must be a number or a string");
+    }
+    if (settings) settings->emplace_back(name, text);
   }
 }
 
@@ -78,6 +89,9 @@ void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
     if (key == "systems") {
       c.systems.clear();
       for (const auto& s : strings(need_array(), key)) c.systems.push_back(parse_system_kind(s));
+    } else if (key == "scenarios") {
+      c.scenarios.clear();
+      for (const auto& s : strings(need_array(), key)) c.scenarios.push_back(find_scenario(s).name);
     } else if (key == "models") {
       c.models.clear();
       for (const auto& s : strings(need_array(), key)) c.models.push_back(parse_jack_model(s));
@@ -105,12 +119,12 @@ void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
       if (!text) throw InputError("sweep config: cache_dir must be a string");
       c.cache_dir = *text;
     } else if (key == "parameters" && node.is_table()) {
-      apply_parameters(c.actuator, *node.as_table(), key);
+      apply_parameters(c.actuator, *node.as_table(), key, &c.actuator_settings);
     } else if (key == "oscillator" && node.is_table()) {
       apply_parameters(c.oscillator, *node.as_table(), key);
     } else {
       throw InputError("sweep config: unknown key '" + key +
-                       "'; known: systems, models, methods, masses, bulk_moduli, fixed_steps, rtols, repeats, "
+                       "'; known: systems, scenarios, models, methods, masses, bulk_moduli, fixed_steps, rtols, repeats, "
                        "jobs, dt_out_s, reference_rtol, cache_dir, the methods' parameters (" +
                        method_parameter_names() + "), [parameters], [oscillator]");
     }

@@ -221,6 +221,10 @@ double InputSignal::value(double t_s, int piece) const {
   return NAN;
 }
 
+double InputSignal::value_at(double t_s) const {
+  return value(t_s, static_cast<int>(std::upper_bound(corners_.begin(), corners_.end(), t_s) - corners_.begin()));
+}
+
 std::vector<InputSignal::Reversal> InputSignal::reversals(double end_s) const {
   std::vector<Reversal> out;
   if (kind_ == Kind::sine && amplitude_ != 0.0) {

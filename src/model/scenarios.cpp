@@ -29,14 +29,15 @@ const std::vector<Scenario>& scenarios() {
         {"bulk_modulus_Pa", "1e9"},
         {"t_end_s", "1"}}},
       {"hold-under-load",
-       "holding x = 0 while the load rises at 2 kN/s from 50 ms to 2 FSJ: friction alone holds it to 0.55 s, then "
-       "the jack breaks away, creeps back and sticks when the load stops rising",
+       "holding x = 0 while the load rises at 2 kN/s from 50 ms to 2 FSJ, 1e9 Pa oil: friction alone holds to "
+       "0.55 s, then the jack creeps back in stick-slip steps until the load stops rising",
        {{"command_shape", "step"},
         {"command_step_m", "0"},
         {"load_shape", "ramp"},
         {"load_time_s", "0.05"},
         {"load_rate_N_per_s", "2000"},
         {"load_amplitude_N", "2000"},
+        {"bulk_modulus_Pa", "1e9"},
         {"t_end_s", "1.5"}}},
       {"chirp",
        "1 mm from 0.5 Hz to 20 Hz over 2 s, the bench's frequency response: friction eats most of the amplitude",
