@@ -96,7 +96,38 @@ INSTANTIATE_TEST_SUITE_P(
                       // Messages say what is wrong and show the value as given.
                       std::make_pair("--step-s 1e400", "beyond the largest double"),
                       std::make_pair("--step-s 1e-320", "below the smallest normal double"),
-                      std::make_pair("--step-s -1e-9", "--step-s = -1e-9 is out of range")));
+                      std::make_pair("--step-s -1e-9", "--step-s = -1e-9 is out of range"),
+                      // Inputs and scenarios.
+                      std::make_pair("--scenario nope", "--scenario: 'nope' is unknown"),
+                      std::make_pair("--system oscillator --scenario chirp", "--scenario"),
+                      std::make_pair("--set command_shape=square", "command_shape"),
+                      std::make_pair("--set command_shape=table", "command_table_file"),
+                      std::make_pair("--set command_table_file=/nonexistent/c.csv", "command_table_file"),
+                      std::make_pair("--set load_shape=ramp --set load_rate_N_per_s=0", "load_rate_N_per_s"),
+                      std::make_pair("--scenario chirp --set command_frequency_end_Hz=-1", "command_frequency_end_Hz")));
+
+TEST(Cli, AnUnsortedCommandTableIsRefusedNamingTheFileAndTheRowAndNothingIsWritten) {
+  const std::string table = temp("unsorted.csv"), out = temp("run.csv");
+  std::ofstream(table) << "t_s,command_m\n0,0\n0.2,0.001\n0.1,0.002\n";
+  std::remove(out.c_str());
+  const Outcome o = frictionlab("simulate --set command_shape=table --set command_table_file=" + table + " --out " + out);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find(table + "': row 4"), std::string::npos) << o.stderr_text;
+  EXPECT_FALSE(exists(out));
+}
+
+TEST(Cli, AScenarioSetsTheInputsAndSetStillOverridesThem) {
+  const std::string stats = temp("run.json");
+  const Outcome o = frictionlab("simulate --scenario sine-tracking --set t_end_s=0.3 --method event-cvode --stats " + stats);
+  ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
+  const auto summary = nlohmann::json::parse(std::ifstream(stats));
+  EXPECT_EQ(summary["scenario"], "sine-tracking");
+  EXPECT_EQ(summary["parameters"]["command_shape"], "sine");
+  EXPECT_EQ(summary["t_end_s"], 0.3);
+  EXPECT_EQ(summary["tracking"]["command_reversals_s"].size(), 1u);  // the maximum at 0.125 s
+  EXPECT_GT(summary["tracking"]["lost_motion_s"][0].get<double>(), 0.03);
+}
 
 TEST(Cli, AnUnwritableOutputPathFailsBeforeAnyWork) {
   const Outcome o = frictionlab("simulate --out /nonexistent-dir/x.csv");
