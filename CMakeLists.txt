@@ -50,6 +50,7 @@ add_library(frictionlab
   src/io/progress.cpp
   src/harness/figure3.cpp
   src/harness/sweep.cpp
+  src/harness/scenario_runs.cpp
   src/harness/sweep_metrics.cpp
   src/harness/sweep_config.cpp
   src/harness/reference_cache.cpp
@@ -69,7 +70,7 @@ target_link_libraries(frictionlab
 
 # The command-line program.
 add_executable(frictionlab_cli src/cli/main.cpp src/cli/simulate_command.cpp src/cli/figure3_command.cpp
-  src/cli/sweep_command.cpp)
+  src/cli/sweep_command.cpp src/cli/scenarios_command.cpp)
 target_compile_definitions(frictionlab_cli PRIVATE
   FRICTIONLAB_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_figure3.py")
 set_target_properties(frictionlab_cli PROPERTIES OUTPUT_NAME frictionlab)

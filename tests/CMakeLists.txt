@@ -44,7 +44,7 @@ add_test(NAME notebook_figure3
 set_tests_properties(notebook_figure3 PROPERTIES FIXTURES_REQUIRED figure3_data TIMEOUT 300)
 
 add_test(NAME notebook_data_sweep
-  COMMAND frictionlab_cli sweep --masses 0.01,1,1000 --bulk-moduli 1e9,inf --steps 1e-5,1e-6
+  COMMAND frictionlab_cli sweep --scenarios figure3-step --masses 0.01,1,1000 --bulk-moduli 1e9,inf --steps 1e-5,1e-6
           --rtols 1e-6,1e-9 --repeats 1 --jobs 2 --out ${notebook_data}/sweep/sweep.csv)
 set_tests_properties(notebook_data_sweep PROPERTIES FIXTURES_SETUP sweep_data)
 add_test(NAME notebook_work_precision
@@ -53,3 +53,13 @@ add_test(NAME notebook_work_precision
           --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
           ${PROJECT_SOURCE_DIR}/notebooks/work_precision.ipynb)
 set_tests_properties(notebook_work_precision PROPERTIES FIXTURES_REQUIRED sweep_data TIMEOUT 300)
+
+add_test(NAME notebook_data_scenarios
+  COMMAND frictionlab_cli scenarios --dt-out 1e-3 --out ${notebook_data}/scenarios)
+set_tests_properties(notebook_data_scenarios PROPERTIES FIXTURES_SETUP scenarios_data)
+add_test(NAME notebook_scenarios
+  COMMAND ${CMAKE_COMMAND} -E env SCENARIOS_DIR=${notebook_data}/scenarios
+          /usr/bin/jupyter nbconvert --to notebook --execute
+          --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
+          ${PROJECT_SOURCE_DIR}/notebooks/scenarios.ipynb)
+set_tests_properties(notebook_scenarios PROPERTIES FIXTURES_REQUIRED scenarios_data TIMEOUT 300)

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "frictionlab/actuator.hpp"
+#include "frictionlab/figure3.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
 #include "frictionlab/scenarios.hpp"
@@ -21,11 +22,8 @@ using testing::run;
 using testing::tolerances;
 
 // The loop's stiffness at rest: with v = 0 and the spool settled,
-// F12 = A GQ Ksv Ka e / GP, so the contact holds while |F12 - FR| <= FSJ.
-double loop_stiffness_N_per_m(const ActuatorParameters& p) {
-  return p.piston_area_m2 * p.flow_gain_m2_per_s * p.servovalve_gain_m_per_A * p.amplifier_gain_A_per_m /
-         pressure_flow_coefficient(p);
-}
+// F12 = A GQ Ksv Ka e / GP = K e, so the contact holds while |F12 - FR| <= FSJ.
+double loop_stiffness_N_per_m(const ActuatorParameters& p) { return static_error_bounds(p).loop_stiffness_N_per_m; }
 
 // The first event into `mode` after t_s.
 const ModeEvent* first_entry(const std::vector<ModeEvent>& events, FrictionMode mode, double after_s) {

@@ -47,6 +47,7 @@ std::string csv_without_wall_time(const std::vector<SweepRow>& rows) {
 
 TEST(Sweep, OnlyCombinationsThatApplyAreCasesAndTheRestAreListedOnceWithTheirReason) {
   SweepConfig c;
+  c.scenarios = {"figure3-step"};
   c.masses_kg = {1.0};
   c.bulk_moduli_Pa = {1e9, INFINITY};
   c.ladders["step_s"] = {1e-5};
@@ -171,6 +172,7 @@ TEST(Sweep, TheFirstOrderModelIsAsGoodASubstituteAsTheJackIsLight) {
   // proportional to the mass and below the no-load speed times M / Ceq.
   SweepConfig c;
   c.systems = {SystemKind::actuator};
+  c.scenarios = {"figure3-step"};
   c.models = {JackModel::first_order};
   c.methods = {"event-cvode"};
   c.masses_kg = {0.01, 0.1, 1.0};
@@ -195,6 +197,7 @@ TEST(Sweep, TheFirstOrderModelIsAsGoodASubstituteAsTheJackIsLight) {
 TEST(Sweep, AFixedStepBeyondTheStabilityBoundIsReportedUnstable) {
   SweepConfig c;
   c.systems = {SystemKind::actuator};
+  c.scenarios = {"figure3-step"};
   c.models = {JackModel::second_order};
   c.methods = {"borello-fixed"};
   c.masses_kg = {0.1};

@@ -36,6 +36,9 @@ struct Figure3Curve {
   RunOutcome outcome;
 };
 
+// Figure 3 is a step response under a constant load: throws InputError otherwise.
+void check_figure3_inputs(const ActuatorParameters& p);
+
 // Runs every curve; on_curve is called after each (for progress).
 std::vector<Figure3Curve> run_figure3(const Figure3Spec& spec,
                                       const std::function<void(const Figure3Curve&)>& on_curve);

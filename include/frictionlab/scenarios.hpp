@@ -25,6 +25,10 @@ std::vector<std::string> scenario_names();
 const Scenario& find_scenario(const std::string& name);
 // The defaults with the scenario's settings applied.
 ActuatorParameters scenario_parameters(const std::string& name);
+// base with the scenario's settings, then the user's own assignments again
+// (NAME, VALUE as --set takes them) so that they override the scenario's.
+ActuatorParameters scenario_parameters(const std::string& name, const ActuatorParameters& base,
+                                       const std::vector<std::pair<std::string, std::string>>& overrides);
 void apply_scenario(ActuatorParameters& p, const Scenario& scenario);
 
 }  // namespace frictionlab

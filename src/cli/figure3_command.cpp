@@ -86,6 +86,7 @@ int figure3_command(int argc, char** argv) {
   }
   spec.parameters = base.actuator;
   validate(spec.parameters);
+  check_figure3_inputs(spec.parameters);
   if (spec.masses_kg.empty()) throw InputError("--masses: at least one mass is required");
   for (const auto& mass : spec.masses_kg)
     if (!(parse_number("--masses", mass) > 0.0))

@@ -19,6 +19,7 @@ const char* kUsage =
     "  simulate     run one simulation and write its trajectory (CSV) and summary (JSON)\n"
     "  figure3      reproduce the paper's Figure 3 (CSV, JSON and PNG)\n"
     "  sweep        accuracy and cost of every strategy across mass, stiffness and accuracy\n"
+    "  scenarios    every method on the named scenarios (sine tracking, slow ramp, ...)\n"
     "  parameters   list the parameter names, defaults and allowed ranges\n"
     "\n"
     "options:\n"
@@ -45,8 +46,9 @@ int main(int argc, char** argv) {
     if (command == "simulate") return frictionlab::cli::simulate_command(argc - 1, argv + 1);
     if (command == "sweep") return frictionlab::cli::sweep_command(argc - 1, argv + 1);
     if (command == "figure3") return frictionlab::cli::figure3_command(argc - 1, argv + 1);
+    if (command == "scenarios") return frictionlab::cli::scenarios_command(argc - 1, argv + 1);
     if (command == "parameters") return frictionlab::cli::parameters_command(argc - 1, argv + 1);
-    throw frictionlab::InputError("unknown command '" + command + "'; allowed: simulate, figure3, sweep, parameters");
+    throw frictionlab::InputError("unknown command '" + command + "'; allowed: simulate, figure3, sweep, scenarios, parameters");
   } catch (const frictionlab::InputError& error) {
     std::cerr << "frictionlab: error: " << error.what() << "\n";
     return 2;

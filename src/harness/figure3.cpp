@@ -37,8 +37,18 @@ std::size_t figure3_curve_count(const Figure3Spec& spec) {
          (spec.overlay_method.empty() ? 0 : spec.overlay_steps_s.size() * curves_per_set(spec, spec.overlay_method));
 }
 
+void check_figure3_inputs(const ActuatorParameters& p) {
+  if (p.command_shape != CommandShape::step)
+    throw InputError(std::string("figure3: command_shape = ") + to_string(p.command_shape) +
+                     "; Figure 3 is a step response (allowed: step); other inputs run with 'frictionlab scenarios'");
+  if (p.load_shape != LoadShape::constant)
+    throw InputError(std::string("figure3: load_shape = ") + to_string(p.load_shape) +
+                     "; Figure 3's static errors assume a constant load (allowed: constant)");
+}
+
 std::vector<Figure3Curve> run_figure3(const Figure3Spec& spec,
                                       const std::function<void(const Figure3Curve&)>& on_curve) {
+  check_figure3_inputs(spec.parameters);
   std::vector<double> masses;
   for (const auto& text : spec.masses_kg) masses.push_back(parse_number("--masses", text));
 

@@ -96,21 +96,14 @@ std::string setting_text(const std::map<std::string, double>& parameters) {
 
 }  // namespace
 
-// The actuator's parameters of one scenario: the pinned set, the scenario's
-// settings, then the user's own assignments again so that they win.
-static ActuatorParameters actuator_of(const SweepConfig& config, const std::string& scenario) {
-  ActuatorParameters p = config.actuator;
-  apply_scenario(p, find_scenario(scenario));
-  for (const auto& [name, value] : config.actuator_settings) set_parameter(p, name, value);
-  return p;
-}
-
 SweepPlan plan_sweep(const SweepConfig& config) {
   SweepPlan plan;
   std::map<std::pair<std::string, std::string>, long> excluded;
   for (SystemKind system : config.systems)
     for (const std::string& scenario : system == SystemKind::actuator ? config.scenarios : std::vector<std::string>{""}) {
-    const ActuatorParameters actuator = system == SystemKind::actuator ? actuator_of(config, scenario) : config.actuator;
+    const ActuatorParameters actuator = system == SystemKind::actuator
+                                              ? scenario_parameters(scenario, config.actuator, config.actuator_settings)
+                                              : config.actuator;
     for (JackModel model : config.models)
       for (const std::string& name : config.methods) {
         const MethodInfo& method = method_info(name);

@@ -71,9 +71,13 @@ void apply_scenario(ActuatorParameters& p, const Scenario& scenario) {
   for (const auto& [name, value] : scenario.settings) set_parameter(p, name, value);
 }
 
-ActuatorParameters scenario_parameters(const std::string& name) {
-  ActuatorParameters p;
+ActuatorParameters scenario_parameters(const std::string& name) { return scenario_parameters(name, {}, {}); }
+
+ActuatorParameters scenario_parameters(const std::string& name, const ActuatorParameters& base,
+                                       const std::vector<std::pair<std::string, std::string>>& overrides) {
+  ActuatorParameters p = base;
   apply_scenario(p, find_scenario(name));
+  for (const auto& [parameter, value] : overrides) set_parameter(p, parameter, value);
   return p;
 }
 
