@@ -56,6 +56,16 @@ std::string ReferenceCache::key_of(const RunSpec& spec) const {
                         {"dt_out_s", spec.dt_out_s},
                         {"reference_rtol", rtol_}};
   if (spec.model == JackModel::first_order) key["parameters"].erase("jack_mass_kg");  // no inertia
+  // A table's file name says nothing of what is in it now.
+  auto rows = [](const std::vector<InputPoint>& table) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const InputPoint& p : table) out.push_back({p.t_s, p.value});
+    return out;
+  };
+  if (spec.system == SystemKind::actuator && spec.actuator.command_shape == CommandShape::table)
+    key["command_table"] = rows(spec.actuator.command_table);
+  if (spec.system == SystemKind::actuator && spec.actuator.load_shape == LoadShape::table)
+    key["load_table"] = rows(spec.actuator.load_table);
   return key.dump();
 }
 
