@@ -306,3 +306,24 @@ TEST(Cli, ASignalRemovesTheTemporariesOfAnInterruptedRun) {
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     ADD_FAILURE() << "left behind: " << entry.path();
 }
+
+TEST(Cli, EmptyAxesAndBadFigure3MethodsAreRefusedBeforeAnythingIsCreated) {
+  const std::string dir = temp("figure3_dir");
+  std::filesystem::remove_all(dir);
+  Outcome o = frictionlab("figure3 --method nope --out " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  o = frictionlab("figure3 --dt-out inf --no-plot --out " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("--dt-out"), std::string::npos) << o.stderr_text;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  o = frictionlab("figure3 --set command_shape=sine --out " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("command_shape"), std::string::npos) << o.stderr_text;
+  for (const char* axis : {"--methods", "--systems", "--models", "--scenarios"}) {
+    o = frictionlab(std::string("sweep ") + axis + " '' --out " + dir + "/sweep.csv");
+    EXPECT_EQ(o.exit_code, 2) << axis;
+    EXPECT_NE(o.stderr_text.find(axis), std::string::npos) << o.stderr_text;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}

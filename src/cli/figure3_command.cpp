@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -96,7 +97,11 @@ int figure3_command(int argc, char** argv) {
     if (!(h > 0.0) || !std::isfinite(h)) throw InputError("--step-s: '" + step + "' is out of range; allowed: > 0");
     spec.overlay_steps_s.push_back(h);
   }
-  if (!(spec.dt_out_s > 0.0)) throw InputError("--dt-out is out of range; allowed: > 0");
+  if (!(spec.dt_out_s > 0.0) || !std::isfinite(spec.dt_out_s))
+    throw InputError("--dt-out is out of range; allowed: > 0, finite");
+  // The methods are checked before the output folder is made.
+  make_strategy(spec.method, spec.settings);
+  if (!spec.overlay_method.empty()) make_strategy(spec.overlay_method, spec.settings);
 
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);

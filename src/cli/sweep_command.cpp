@@ -144,6 +144,10 @@ int sweep_command(int argc, char** argv) {
     } else
       set_parameter(config.oscillator, name, value);
   }
+  if (config.methods.empty()) throw InputError("--methods: at least one method is required");
+  if (config.systems.empty()) throw InputError("--systems: at least one system is required");
+  if (config.models.empty()) throw InputError("--models: at least one model is required");
+  if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
   validate(config.actuator);
   validate(config.oscillator);
   plan_sweep(config);  // every scenario's parameters with the pins, checked before any work
