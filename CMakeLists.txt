@@ -19,6 +19,9 @@ if(FRICTIONLAB_SANITIZE)
   add_link_options(${sanitizers})
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode ida arkode nvecserial sunlinsoldense sunmatrixdense)
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
@@ -59,8 +62,12 @@ add_library(frictionlab
 target_compile_definitions(frictionlab PRIVATE FRICTIONLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 find_package(Threads REQUIRED)
 target_link_libraries(frictionlab PUBLIC Threads::Threads)
-target_include_directories(frictionlab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(frictionlab
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/solvers)
+# Position-independent, so that the Python module (a shared object) can link it.
+set_target_properties(frictionlab PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(frictionlab::frictionlab ALIAS frictionlab)
 target_compile_options(frictionlab PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(frictionlab
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -72,10 +79,27 @@ target_link_libraries(frictionlab
 add_executable(frictionlab_cli src/cli/main.cpp src/cli/simulate_command.cpp src/cli/figure3_command.cpp
   src/cli/sweep_command.cpp src/cli/scenarios_command.cpp)
 target_compile_definitions(frictionlab_cli PRIVATE
-  FRICTIONLAB_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_figure3.py")
+  FRICTIONLAB_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_figure3.py"
+  FRICTIONLAB_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_DATADIR}/frictionlab/plot_figure3.py")
 set_target_properties(frictionlab_cli PROPERTIES OUTPUT_NAME frictionlab)
 target_compile_options(frictionlab_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(frictionlab_cli PRIVATE frictionlab)
+
+# cmake --install: the library, its public headers, the program, the plot
+# script and a CMake package (find_package(frictionlab) -> frictionlab::frictionlab).
+install(TARGETS frictionlab EXPORT frictionlabTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS frictionlab_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/frictionlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES scripts/plot_figure3.py DESTINATION ${CMAKE_INSTALL_DATADIR}/frictionlab)
+set(frictionlab_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/frictionlab)
+install(EXPORT frictionlabTargets NAMESPACE frictionlab:: DESTINATION ${frictionlab_cmake_dir})
+configure_package_config_file(cmake/frictionlabConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfig.cmake
+  INSTALL_DESTINATION ${frictionlab_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfigVersion.cmake
+  DESTINATION ${frictionlab_cmake_dir})
 
 if(FRICTIONLAB_BUILD_TESTS)
   enable_testing()

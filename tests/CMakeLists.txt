@@ -63,3 +63,12 @@ add_test(NAME notebook_scenarios
           --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
           ${PROJECT_SOURCE_DIR}/notebooks/scenarios.ipynb)
 set_tests_properties(notebook_scenarios PROPERTIES FIXTURES_REQUIRED scenarios_data TIMEOUT 300)
+
+# cmake --install and a consumer project built with find_package(frictionlab).
+# (Not in a sanitized build: the consumer would need the sanitizer runtime too.)
+if(NOT FRICTIONLAB_SANITIZE)
+  add_test(NAME install_and_consume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/install-test)
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+endif()

@@ -50,6 +50,19 @@ const char* env_or(const char* name, const char* fallback) {
   return value && *value ? value : fallback;
 }
 
+// The plot script: $FRICTIONLAB_PLOT_SCRIPT, else the one installed beside this
+// program (PREFIX/share/frictionlab), else the source tree's (a build tree's program).
+std::string plot_script() {
+  if (const char* given = std::getenv("FRICTIONLAB_PLOT_SCRIPT"); given && *given) return given;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = self.parent_path().parent_path() / FRICTIONLAB_PLOT_SCRIPT_INSTALLED;
+    if (std::filesystem::exists(installed, ec)) return installed.string();
+  }
+  return FRICTIONLAB_PLOT_SCRIPT_DEFAULT;
+}
+
 }  // namespace
 
 int figure3_command(int argc, char** argv) {
@@ -124,7 +137,7 @@ int figure3_command(int argc, char** argv) {
 
   if (png) {
     const std::string python = env_or("FRICTIONLAB_PYTHON", "/usr/bin/python3");
-    const std::string script = env_or("FRICTIONLAB_PLOT_SCRIPT", FRICTIONLAB_PLOT_SCRIPT_DEFAULT);
+    const std::string script = plot_script();
     const std::string command = shell_quote(python) + " " + shell_quote(script) + " --csv " +
                                 shell_quote(csv.temporary_path()) + " --json " + shell_quote(json.temporary_path()) +
                                 " --png " + shell_quote(png->temporary_path());
