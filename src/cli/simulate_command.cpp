@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -7,6 +8,7 @@
 #include "frictionlab/io.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
+#include "frictionlab/run_options.hpp"
 #include "frictionlab/scenarios.hpp"
 
 namespace frictionlab::cli {
@@ -45,69 +47,35 @@ const char* kHelp =
 
 int simulate_command(int argc, char** argv) {
   Arguments args(argc, argv, 1);
-  RunSpec spec;
-  std::vector<std::string> assignments;
-  std::optional<std::string> config, out_path, stats_path;
+  RunOptions settings, parameters;
+  std::optional<std::string> out_path, stats_path;
   while (!args.done()) {
     std::string option = args.next();
     if (option == "--help" || option == "-h") {
       std::cout << kHelp << "\n" << methods_help() << "\n" << scenarios_help();
       return 0;
     }
-    if (is_option(option, "--system")) {
-      spec.system = parse_system_kind(args.value_of(option));
-    } else if (is_option(option, "--model")) {
-      spec.model = parse_jack_model(args.value_of(option));
-    } else if (is_option(option, "--method")) {
-      spec.method = args.value_of(option);
-    } else if (is_option(option, "--step-s")) {
-      const std::string text = args.value_of(option);
-      spec.settings.step_s = parse_number("--step-s", text);
-      if (!(spec.settings.step_s > 0.0) || !std::isfinite(spec.settings.step_s))
-        throw InputError("--step-s = " + text + " is out of range; allowed: > 0, finite");
-    } else if (const MethodParameter* own = method_parameter_option(option)) {
-      spec.settings.method_parameters[own->name] = parse_number(own->option, args.value_of(option));
-    } else if (is_option(option, "--rtol")) {
-      spec.settings.rtol = parse_number("--rtol", args.value_of(option));
-    } else if (is_option(option, "--atol")) {
-      spec.settings.atol = parse_number("--atol", args.value_of(option));
-    } else if (is_option(option, "--max-events")) {
-      spec.settings.max_events = parse_count("--max-events", args.value_of(option), 1, 1000000000);
-    } else if (is_option(option, "--event-window-s")) {
-      spec.settings.event_window_s = parse_number("--event-window-s", args.value_of(option));
-    } else if (is_option(option, "--max-steps")) {
-      spec.settings.max_steps = parse_count("--max-steps", args.value_of(option), 1, 1000000000);
-    } else if (option == "--dq-jacobian") {
-      spec.settings.analytic_jacobian = false;
-    } else if (is_option(option, "--dt-out")) {
-      spec.dt_out_s = parse_number("--dt-out", args.value_of(option));
-      if (!(spec.dt_out_s >= 0.0) || !std::isfinite(spec.dt_out_s))
-        throw InputError("--dt-out is out of range; allowed: >= 0 (0 = every step), finite");
-    } else if (is_option(option, "--set")) {
-      assignments.push_back(args.value_of(option));
-    } else if (is_option(option, "--scenario")) {
-      spec.scenario = find_scenario(args.value_of(option)).name;
-    } else if (is_option(option, "--config")) {
-      config = args.value_of(option);
+    if (is_option(option, "--set")) {
+      parameters.push_back(split_assignment(args.value_of(option)));
     } else if (is_option(option, "--out")) {
       out_path = args.value_of(option);
     } else if (is_option(option, "--stats")) {
       stats_path = args.value_of(option);
+    } else if (option == "--dq-jacobian") {
+      settings.emplace_back("dq_jacobian", "true");
+    } else if (const MethodParameter* own = method_parameter_option(option)) {
+      settings.emplace_back(own->name, args.value_of(option));
     } else {
-      throw InputError("simulate: unknown option '" + option + "'; see 'frictionlab simulate --help'");
+      // --step-s VALUE (or --step-s=VALUE) is the setting step_s; run_spec_from_options knows them all.
+      std::string name = option.rfind("--", 0) == 0 ? option.substr(2, option.find('=') - 2) : "";
+      std::replace(name.begin(), name.end(), '-', '_');
+      if (name.empty() || !is_run_setting(name) || name == "dq_jacobian")
+        throw InputError("simulate: unknown option '" + option.substr(0, option.find('=')) +
+                         "'; see 'frictionlab simulate --help'");
+      settings.emplace_back(name, args.value_of(option));
     }
   }
-  if (!spec.scenario.empty()) {
-    if (spec.system != SystemKind::actuator)
-      throw InputError("--scenario " + spec.scenario + ": scenarios set the actuator's inputs; --system is " +
-                       (spec.system == SystemKind::oscillator ? "oscillator" : "other"));
-    apply_scenario(spec.actuator, find_scenario(spec.scenario));
-  }
-  if (config) apply_config_file(spec, *config);
-  for (const auto& assignment : assignments) {
-    auto [name, value] = split_assignment(assignment);
-    set_parameter(spec, name, value);
-  }
+  const RunSpec spec = run_spec_from_options(settings, parameters);
 
   const auto system = make_system(spec);
   const auto strategy = make_strategy(spec.method, spec.settings);
