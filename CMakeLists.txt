@@ -50,7 +50,7 @@ add_library(frictionlab
   src/io/trajectory_csv.cpp
   src/io/config.cpp
   src/io/run.cpp
-  src/io/run_options.cpp
+  src/io/options.cpp
   src/io/progress.cpp
   src/harness/figure3.cpp
   src/harness/sweep.cpp

@@ -1,10 +1,12 @@
 // A small, strict argv walker: every option is known, every value is present.
 #pragma once
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "frictionlab/options.hpp"
 #include "frictionlab/parameters.hpp"
 #include "frictionlab/scenarios.hpp"
 #include "frictionlab/strategy.hpp"
@@ -32,15 +34,6 @@ class Arguments {
   std::vector<std::string> args_;
   std::size_t index_ = 0;
 };
-
-// "a,b,,c" -> {"a", "b", "c"}: the comma lists of --masses, --methods, ...
-inline std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream s(text);
-  for (std::string item; std::getline(s, item, ',');)
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
 
 // "--name" or "--name=value" matches name.
 inline bool is_option(const std::string& arg, const char* name) {
@@ -77,6 +70,16 @@ inline std::string scenarios_help() {
   for (const Scenario& sc : scenarios())
     s << "  " << sc.name << std::string(sc.name.size() < 16 ? 16 - sc.name.size() : 1, ' ') << sc.summary << "\n";
   return s.str();
+}
+
+// The option's name as the option parsers take it: "--bulk-moduli=1e9" ->
+// "bulk_moduli"; a method parameter's option ("--karnopp-band") -> its name.
+inline std::string setting_name(const std::string& option) {
+  if (const MethodParameter* own = method_parameter_option(option)) return own->name;
+  if (option.rfind("--", 0) != 0) return "";
+  std::string name = option.substr(2, option.find('=') == std::string::npos ? std::string::npos : option.find('=') - 2);
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
 }
 
 }  // namespace frictionlab::cli

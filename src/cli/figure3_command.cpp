@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "frictionlab/figure3.hpp"
 #include "frictionlab/io.hpp"
+#include "frictionlab/options.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/progress.hpp"
 #include "frictionlab/solver_error.hpp"
@@ -67,11 +68,8 @@ std::string plot_script() {
 
 int figure3_command(int argc, char** argv) {
   Arguments args(argc, argv, 1);
-  Figure3Spec spec;
   std::string out_dir = "results";
-  std::vector<std::string> assignments;
-  std::optional<std::string> config;
-  std::vector<std::string> steps = {"1e-5"};
+  RunOptions settings, parameters;
   bool plot = true;
   while (!args.done()) {
     std::string option = args.next();
@@ -79,42 +77,21 @@ int figure3_command(int argc, char** argv) {
       std::cout << kHelp;
       return 0;
     }
-    if (is_option(option, "--out")) out_dir = args.value_of(option);
-    else if (is_option(option, "--masses")) spec.masses_kg = split_list(args.value_of(option));
-    else if (is_option(option, "--method")) spec.method = args.value_of(option);
-    else if (is_option(option, "--rtol")) spec.settings.rtol = parse_number("--rtol", args.value_of(option));
-    else if (is_option(option, "--atol")) spec.settings.atol = parse_number("--atol", args.value_of(option));
-    else if (is_option(option, "--overlay")) spec.overlay_method = args.value_of(option);
-    else if (is_option(option, "--step-s")) steps = split_list(args.value_of(option));
-    else if (is_option(option, "--set")) assignments.push_back(args.value_of(option));
-    else if (is_option(option, "--config")) config = args.value_of(option);
-    else if (is_option(option, "--dt-out")) spec.dt_out_s = parse_number("--dt-out", args.value_of(option));
-    else if (option == "--no-plot") plot = false;
-    else throw InputError("figure3: unknown option '" + option + "'; see 'frictionlab figure3 --help'");
+    if (is_option(option, "--out")) {
+      out_dir = args.value_of(option);
+    } else if (is_option(option, "--set")) {
+      parameters.push_back(split_assignment(args.value_of(option)));
+    } else if (option == "--no-plot") {
+      plot = false;
+    } else {
+      const std::string name = setting_name(option);
+      if (!is_figure3_setting(name))
+        throw InputError("figure3: unknown option '" + option.substr(0, option.find('=')) +
+                         "'; see 'frictionlab figure3 --help'");
+      settings.emplace_back(name, args.value_of(option));
+    }
   }
-  RunSpec base;
-  if (config) apply_config_file(base, *config);
-  for (const auto& assignment : assignments) {
-    auto [name, value] = split_assignment(assignment);
-    set_parameter(base, name, value);
-  }
-  spec.parameters = base.actuator;
-  validate(spec.parameters);
-  check_figure3_inputs(spec.parameters);
-  if (spec.masses_kg.empty()) throw InputError("--masses: at least one mass is required");
-  for (const auto& mass : spec.masses_kg)
-    if (!(parse_number("--masses", mass) > 0.0))
-      throw InputError("--masses: '" + mass + "' is out of range; allowed: > 0 (the first-order curve is added anyway)");
-  for (const auto& step : steps) {
-    const double h = parse_number("--step-s", step);
-    if (!(h > 0.0) || !std::isfinite(h)) throw InputError("--step-s: '" + step + "' is out of range; allowed: > 0");
-    spec.overlay_steps_s.push_back(h);
-  }
-  if (!(spec.dt_out_s > 0.0) || !std::isfinite(spec.dt_out_s))
-    throw InputError("--dt-out is out of range; allowed: > 0, finite");
-  // The methods are checked before the output folder is made.
-  make_strategy(spec.method, spec.settings);
-  if (!spec.overlay_method.empty()) make_strategy(spec.overlay_method, spec.settings);
+  const Figure3Spec spec = figure3_spec_from_options(settings, parameters);  // checked before any work
 
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);

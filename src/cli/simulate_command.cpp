@@ -8,7 +8,7 @@
 #include "frictionlab/io.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
-#include "frictionlab/run_options.hpp"
+#include "frictionlab/options.hpp"
 #include "frictionlab/scenarios.hpp"
 
 namespace frictionlab::cli {

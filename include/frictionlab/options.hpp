@@ -1,0 +1,48 @@
+// The commands' options by name, as the command line and the Python module
+// both take them: one parser per command, so both accept the same names, apply
+// the same defaults and give the same errors. A name is the command line's
+// long option without its dashes, '-' written '_' (--step-s: step_s).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "frictionlab/figure3.hpp"
+#include "frictionlab/run.hpp"
+#include "frictionlab/sweep.hpp"
+
+namespace frictionlab {
+
+// (name, value as text), in the order given.
+using RunOptions = std::vector<std::pair<std::string, std::string>>;
+
+// settings: system, model, method, step_s, rtol, atol, max_events,
+// event_window_s, max_steps, dq_jacobian ("true"/"false"), dt_out, scenario,
+// config (a TOML file of parameters), or a method's own parameter by its name
+// (e.g. karnopp_band_m_per_s). parameters: the system's parameters by the
+// names --set takes. The scenario applies first, then the config file, then
+// the parameters; every value is checked (InputError naming the field and the
+// allowed range, as the command line names it).
+RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& parameters);
+
+// Whether name is one of the settings above (a method's own parameter included).
+bool is_run_setting(const std::string& name);
+
+// figure3: config, masses (a comma list), method, rtol, atol, overlay, step_s
+// (a comma list: the overlay's steps or tolerances), dt_out; parameters of the
+// actuator. Everything is checked, the methods included.
+Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptions& parameters);
+bool is_figure3_setting(const std::string& name);
+
+// sweep: config (a TOML sweep config, applied first), systems, scenarios,
+// models, methods, masses, bulk_moduli, steps, rtols (comma lists), repeats,
+// jobs, cache, a method parameter's axis by its name; parameters pin either
+// system's parameters. Every method, rung and parameter value is checked.
+SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptions& parameters, int default_jobs);
+bool is_sweep_setting(const std::string& name);
+
+// "a,b,,c" -> {"a", "b", "c"}.
+std::vector<std::string> split_list(const std::string& text);
+
+}  // namespace frictionlab

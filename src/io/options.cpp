@@ -1,0 +1,261 @@
+#include "frictionlab/options.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "frictionlab/parameter_table.hpp"
+#include "frictionlab/scenarios.hpp"
+#include "frictionlab/sweep.hpp"
+
+namespace frictionlab {
+namespace {
+
+// The option as the command line spells it, for messages: step_s -> --step-s.
+std::string option_name(std::string name) {
+  std::replace(name.begin(), name.end(), '_', '-');
+  return "--" + name;
+}
+
+const MethodParameter* method_parameter_named(const std::string& name) {
+  for (const MethodInfo& m : methods())
+    for (const MethodParameter& p : m.parameters)
+      if (p.name == name) return &p;
+  return nullptr;
+}
+
+// A comma list of numbers, each > 0 (inf only where allowed); a bad item is
+// named as it was given.
+std::vector<double> numbers(const std::string& option, const std::string& text, bool positive = false,
+                            bool allow_inf = false) {
+  std::vector<double> out;
+  for (const auto& item : split_list(text)) {
+    const double v = parse_number(option, item);
+    if (positive && (!(v > 0.0) || (std::isinf(v) && !allow_inf)))
+      throw InputError(option + ": " + item + " is out of range; allowed: > 0" + (allow_inf ? " (inf allowed)" : ", finite"));
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(option + ": at least one value is required");
+  return out;
+}
+
+void check_positive(const std::string& option, const std::vector<double>& values, bool allow_inf = false) {
+  for (double v : values)
+    if (!(v > 0.0) || (std::isinf(v) && !allow_inf))
+      throw InputError(option + ": " + number_text(v) + " is out of range; allowed: > 0" +
+                       (allow_inf ? " (inf allowed)" : ", finite"));
+}
+
+
+bool parse_flag(const std::string& field, const std::string& text) {
+  if (text == "true" || text == "1" || text.empty()) return true;
+  if (text == "false" || text == "0") return false;
+  throw InputError(field + ": '" + text + "' is not a flag; allowed: true, false");
+}
+
+}  // namespace
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+bool is_run_setting(const std::string& name) {
+  static const std::vector<std::string> names = {"system",    "model",       "method",     "step_s",   "rtol",
+                                                 "atol",      "max_events",  "event_window_s", "max_steps",
+                                                 "dq_jacobian", "dt_out",    "scenario",   "config"};
+  return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
+}
+
+RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& parameters) {
+  RunSpec spec;
+  std::optional<std::string> config;
+  for (const auto& [name, value] : settings) {
+    const std::string field = option_name(name);
+    if (name == "system") {
+      spec.system = parse_system_kind(value);
+    } else if (name == "model") {
+      spec.model = parse_jack_model(value);
+    } else if (name == "method") {
+      spec.method = value;
+    } else if (name == "step_s") {
+      spec.settings.step_s = parse_number(field, value);
+      if (!(spec.settings.step_s > 0.0) || !std::isfinite(spec.settings.step_s))
+        throw InputError(field + " = " + value + " is out of range; allowed: > 0, finite");
+    } else if (name == "rtol") {
+      spec.settings.rtol = parse_number(field, value);
+    } else if (name == "atol") {
+      spec.settings.atol = parse_number(field, value);
+    } else if (name == "max_events") {
+      spec.settings.max_events = parse_count(field, value, 1, 1000000000);
+    } else if (name == "event_window_s") {
+      spec.settings.event_window_s = parse_number(field, value);
+    } else if (name == "max_steps") {
+      spec.settings.max_steps = parse_count(field, value, 1, 1000000000);
+    } else if (name == "dq_jacobian") {
+      spec.settings.analytic_jacobian = !parse_flag(field, value);
+    } else if (name == "dt_out") {
+      spec.dt_out_s = parse_number(field, value);
+      if (!(spec.dt_out_s >= 0.0) || !std::isfinite(spec.dt_out_s))
+        throw InputError(field + " is out of range; allowed: >= 0 (0 = every step), finite");
+    } else if (name == "scenario") {
+      spec.scenario = find_scenario(value).name;
+    } else if (name == "config") {
+      config = value;
+    } else if (const MethodParameter* own = method_parameter_named(name)) {
+      spec.settings.method_parameters[own->name] = parse_number(own->option, value);
+    } else {
+      throw InputError("simulate: unknown option '" + field + "'; see 'frictionlab simulate --help'");
+    }
+  }
+  if (!spec.scenario.empty()) {
+    if (spec.system != SystemKind::actuator)
+      throw InputError("--scenario " + spec.scenario + ": scenarios set the actuator's inputs; --system is oscillator");
+    apply_scenario(spec.actuator, find_scenario(spec.scenario));
+  }
+  if (config) apply_config_file(spec, *config);
+  for (const auto& [name, value] : parameters) set_parameter(spec, name, value);
+  return spec;
+}
+
+}  // namespace frictionlab
+
+namespace frictionlab {
+
+bool is_sweep_setting(const std::string& name) {
+  static const std::vector<std::string> names = {"config", "systems", "scenarios", "models", "methods", "masses",
+                                                 "bulk_moduli", "steps", "rtols", "repeats", "jobs", "cache"};
+  return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
+}
+
+SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptions& parameters, int default_jobs) {
+  SweepConfig config;
+  config.jobs = default_jobs;
+  // The config file first, then the settings, then the parameters, whatever their order.
+  for (const auto& [name, value] : settings)
+    if (name == "config") apply_sweep_config_file(config, value);
+  for (const auto& [name, value] : settings) {
+    const std::string option = option_name(name);
+    if (name == "systems") {
+      config.systems.clear();
+      for (const auto& s : split_list(value)) config.systems.push_back(parse_system_kind(s));
+    } else if (name == "scenarios") {
+      config.scenarios.clear();
+      for (const auto& s : split_list(value)) config.scenarios.push_back(find_scenario(s).name);
+      if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
+    } else if (name == "models") {
+      config.models.clear();
+      for (const auto& s : split_list(value)) config.models.push_back(parse_jack_model(s));
+    } else if (name == "methods") {
+      config.methods = split_list(value);
+    } else if (name == "masses") {
+      config.masses_kg = numbers(option, value, true);
+    } else if (name == "bulk_moduli") {
+      config.bulk_moduli_Pa = numbers(option, value, true, true);
+    } else if (name == "steps") {
+      config.ladders["step_s"] = numbers(option, value);
+    } else if (name == "rtols") {
+      config.ladders["rtol"] = numbers(option, value);
+    } else if (const MethodParameter* own = method_parameter_named(name)) {
+      config.method_parameter_axes[own->name] = numbers(own->option, value);
+    } else if (name == "repeats") {
+      config.repeats = static_cast<int>(parse_count(option, value, 1, 1000));
+    } else if (name == "jobs") {
+      config.jobs = static_cast<int>(parse_count(option, value, 1, kMaxJobs));
+    } else if (name == "cache") {
+      config.cache_dir = value;
+    } else if (name != "config") {
+      throw InputError("sweep: unknown option '" + option + "'; see 'frictionlab sweep --help'");
+    }
+  }
+  for (const auto& [name, value] : parameters) {
+    // A name of either system's parameters pins it there.
+    bool known = false;
+    for (const auto& info : describe(config.actuator))
+      if (info.name == name) known = true;
+    if (known) {
+      set_parameter(config.actuator, name, value);
+      config.actuator_settings.emplace_back(name, value);
+    } else
+      set_parameter(config.oscillator, name, value);
+  }
+  if (config.methods.empty()) throw InputError("--methods: at least one method is required");
+  if (config.systems.empty()) throw InputError("--systems: at least one system is required");
+  if (config.models.empty()) throw InputError("--models: at least one model is required");
+  if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
+  validate(config.actuator);
+  validate(config.oscillator);
+  plan_sweep(config);  // every scenario's parameters with the pins, checked before any work
+  check_positive("--masses", config.masses_kg);
+  check_positive("--bulk-moduli", config.bulk_moduli_Pa, true);
+  // Every method, rung and parameter value is checked by the registry before any work.
+  for (const auto& name : config.methods) {
+    const MethodInfo& m = method_info(name);
+    StrategySettings s;
+    for (const MethodParameter& p : m.parameters)
+      for (double value : axis_of(config, p)) {
+        s.method_parameters[p.name] = value;
+        make_strategy(name, s);
+      }
+    for (double rung : ladder_of(config, m)) {
+      StrategySettings r = s;
+      (m.accuracy.name == "step_s" ? r.step_s : r.rtol) = rung;
+      try {
+        make_strategy(name, r);
+      } catch (const InputError& e) {
+        throw InputError(std::string(m.accuracy.name == "step_s" ? "--steps" : "--rtols") + ": " + e.what());
+      }
+    }
+  }
+
+  return config;
+}
+
+bool is_figure3_setting(const std::string& name) {
+  static const std::vector<std::string> names = {"config", "masses", "method", "rtol", "atol", "overlay",
+                                                 "step_s", "dt_out"};
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptions& parameters) {
+  Figure3Spec spec;
+  std::vector<std::string> steps = {"1e-5"};
+  RunSpec base;
+  for (const auto& [name, value] : settings)
+    if (name == "config") apply_config_file(base, value);
+  for (const auto& [name, value] : settings) {
+    const std::string option = option_name(name);
+    if (name == "masses") spec.masses_kg = split_list(value);
+    else if (name == "method") spec.method = value;
+    else if (name == "rtol") spec.settings.rtol = parse_number(option, value);
+    else if (name == "atol") spec.settings.atol = parse_number(option, value);
+    else if (name == "overlay") spec.overlay_method = value;
+    else if (name == "step_s") steps = split_list(value);
+    else if (name == "dt_out") spec.dt_out_s = parse_number(option, value);
+    else if (name != "config") throw InputError("figure3: unknown option '" + option + "'; see 'frictionlab figure3 --help'");
+  }
+  for (const auto& [name, value] : parameters) set_parameter(base, name, value);
+  spec.parameters = base.actuator;
+  validate(spec.parameters);
+  check_figure3_inputs(spec.parameters);
+  if (spec.masses_kg.empty()) throw InputError("--masses: at least one mass is required");
+  for (const auto& mass : spec.masses_kg)
+    if (!(parse_number("--masses", mass) > 0.0))
+      throw InputError("--masses: '" + mass + "' is out of range; allowed: > 0 (the first-order curve is added anyway)");
+  for (const auto& step : steps) {
+    const double h = parse_number("--step-s", step);
+    if (!(h > 0.0) || !std::isfinite(h)) throw InputError("--step-s: '" + step + "' is out of range; allowed: > 0");
+    spec.overlay_steps_s.push_back(h);
+  }
+  if (!(spec.dt_out_s > 0.0) || !std::isfinite(spec.dt_out_s))
+    throw InputError("--dt-out is out of range; allowed: > 0, finite");
+  make_strategy(spec.method, spec.settings);
+  if (!spec.overlay_method.empty()) make_strategy(spec.overlay_method, spec.settings);
+  return spec;
+}
+
+}  // namespace frictionlab
