@@ -102,6 +102,32 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfigVe
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/frictionlabConfigVersion.cmake
   DESTINATION ${frictionlab_cmake_dir})
 
+# The Python module (pybind11 from Debian), when pybind11 is there. Not in a
+# sanitized build: python3 would need the sanitizer runtime preloaded.
+option(FRICTIONLAB_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
+if(FRICTIONLAB_BUILD_PYTHON AND NOT FRICTIONLAB_SANITIZE)
+  if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with numpy and pandas
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(frictionlab_python_dir ${CMAKE_BINARY_DIR}/python/frictionlab)
+    pybind11_add_module(frictionlab_python src/python/module.cpp)
+    set_target_properties(frictionlab_python PROPERTIES OUTPUT_NAME _frictionlab
+      LIBRARY_OUTPUT_DIRECTORY ${frictionlab_python_dir})
+    target_link_libraries(frictionlab_python PRIVATE frictionlab)
+    configure_file(python/frictionlab/__init__.py ${frictionlab_python_dir}/__init__.py COPYONLY)
+    # Where Debian's python3 finds it under the prefix.
+    set(frictionlab_python_install lib/python3/dist-packages/frictionlab)
+    install(TARGETS frictionlab_python LIBRARY DESTINATION ${frictionlab_python_install})
+    install(FILES python/frictionlab/__init__.py DESTINATION ${frictionlab_python_install})
+    set(FRICTIONLAB_PYTHON_PATH ${CMAKE_BINARY_DIR}/python)
+  else()
+    message(STATUS "pybind11 not found: the Python module is not built (apt-get install pybind11-dev)")
+  endif()
+endif()
+
 if(FRICTIONLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-pandas
   jupyter-nbconvert python3-ipykernel
+  pybind11-dev python3-pybind11 python3-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

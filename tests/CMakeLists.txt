@@ -72,3 +72,11 @@ if(NOT FRICTIONLAB_SANITIZE)
             ${CMAKE_BINARY_DIR}/install-test)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 endif()
+
+# The Python module against the command line (pytest, Debian's python3-pytest).
+if(FRICTIONLAB_PYTHON_PATH)
+  add_test(NAME python_module
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH} FRICTIONLAB_CLI=$<TARGET_FILE:frictionlab_cli>
+            /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300)
+endif()

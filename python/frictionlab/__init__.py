@@ -1,0 +1,95 @@
+"""frictionlab from Python: the command line's simulate, figure3, sweep and
+parameters as functions, with the same option names, defaults and errors.
+
+    import frictionlab
+    r = frictionlab.simulate(method="event-cvode", rtol=1e-10, dt_out=1e-4, jack_mass_kg=0.1)
+    r.trajectory   # pandas DataFrame: the CSV's columns (t_s, x_m, v_m_per_s, mode, friction_N, ...)
+    r.stats        # dict: the JSON summary
+
+Options are the command line's long options without dashes ("--step-s" is
+step_s, "--dt-out" dt_out); every other keyword is a parameter, by the name
+--set takes (jack_mass_kg=0.1, command_shape="sine"). A bad value raises
+ValueError naming the field; a solver failure raises RuntimeError.
+"""
+import io
+import json
+import os
+from dataclasses import dataclass
+
+import pandas as pd
+
+from . import _frictionlab as _core
+
+__version__ = _core.version()
+_MODES = _core.mode_names()
+InputError = _core.InputError
+SolverError = _core.SolverError
+
+
+def _text(value):
+    """A keyword's value as the command line would spell it."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)  # the shortest text that reads back as the same double
+    if isinstance(value, (list, tuple)):
+        return ",".join(_text(v) for v in value)
+    if isinstance(value, os.PathLike):
+        return os.fspath(value)
+    return str(value)
+
+
+def _split(options, is_setting):
+    settings, parameters = [], []
+    for name, value in options.items():
+        (settings if is_setting(name) else parameters).append((name, _text(value)))
+    return settings, parameters
+
+
+@dataclass
+class Run:
+    trajectory: pd.DataFrame
+    stats: dict
+
+
+@dataclass
+class Figure3:
+    positions: pd.DataFrame
+    traces: pd.DataFrame
+    stats: dict
+
+
+@dataclass
+class Sweep:
+    rows: pd.DataFrame
+    stats: dict
+
+
+def simulate(**options):
+    """One run: frictionlab simulate. Returns Run(trajectory, stats)."""
+    columns, summary = _core.simulate(*_split(options, _core.is_run_setting))
+    columns["mode"] = pd.Categorical.from_codes(columns["mode"], categories=_MODES)
+    return Run(pd.DataFrame(columns, copy=False), json.loads(summary))
+
+
+def figure3(**options):
+    """The Figure 3 experiment: frictionlab figure3 (without the PNG)."""
+    positions, traces, summary = _core.figure3(*_split(options, _core.is_figure3_setting))
+    return Figure3(pd.read_csv(io.StringIO(positions)), pd.read_csv(io.StringIO(traces)), json.loads(summary))
+
+
+def sweep(**options):
+    """The study harness: frictionlab sweep. Returns Sweep(rows, stats); jobs defaults to the CPU count."""
+    settings, parameters = _split(options, _core.is_sweep_setting)
+    rows, summary = _core.sweep(settings, parameters, os.cpu_count() or 1)
+    return Sweep(pd.read_csv(io.StringIO(rows), keep_default_na=True), json.loads(summary))
+
+
+def parameters(system="actuator"):
+    """Every parameter of the system: name, default and allowed range, as frictionlab parameters lists them."""
+    return pd.DataFrame(_core.parameters(system), columns=["name", "default", "allowed"])
+
+
+def scenarios():
+    """The named scenarios: name, summary and the parameters each sets."""
+    return [dict(name=n, summary=s, settings=dict(v)) for n, s, v in _core.scenarios()]

@@ -1,0 +1,126 @@
+// The C++ side of the Python module: each function takes the command's
+// options by name (options.hpp) and returns plain data; python/frictionlab
+// turns it into DataFrames and dicts. The simulations run without the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <sstream>
+
+#include "frictionlab/options.hpp"
+#include "frictionlab/parameter_table.hpp"
+#include "frictionlab/scenarios.hpp"
+#include "frictionlab/solver_error.hpp"
+#include "frictionlab/version.hpp"
+
+namespace py = pybind11;
+using namespace frictionlab;
+
+namespace {
+
+// The trajectory CSV's columns (write_trajectory_csv), as arrays.
+py::dict trajectory_columns(const TrajectoryRecorder& t) {
+  const std::size_t rows = t.rows.size();
+  const std::size_t ix = t.layout.position_index;
+  const int iv = t.layout.velocity_index;
+  auto column = [&](auto value_of) {
+    py::array_t<double> a(static_cast<py::ssize_t>(rows));
+    auto out = a.mutable_unchecked<1>();
+    for (std::size_t r = 0; r < rows; ++r) out(static_cast<py::ssize_t>(r)) = value_of(t.rows[r]);
+    return a;
+  };
+  py::dict columns;
+  columns["t_s"] = column([](const TrajectoryRecorder::Row& r) { return r.t_s; });
+  columns["x_m"] = column([&](const TrajectoryRecorder::Row& r) { return r.state[ix]; });
+  columns["v_m_per_s"] = column([](const TrajectoryRecorder::Row& r) { return r.velocity_m_per_s; });
+  // Modes as codes into mode_names(): a categorical column without a string per row.
+  py::array_t<std::int8_t> modes(static_cast<py::ssize_t>(rows));
+  auto codes = modes.mutable_unchecked<1>();
+  for (std::size_t r = 0; r < rows; ++r) codes(static_cast<py::ssize_t>(r)) = static_cast<std::int8_t>(t.rows[r].mode);
+  columns["mode"] = modes;
+  columns["friction_N"] = column([](const TrajectoryRecorder::Row& r) { return r.friction_N; });
+  for (std::size_t i = 0; i < t.layout.names.size(); ++i)
+    if (i != ix && static_cast<int>(i) != iv)
+      columns[py::str(t.layout.names[i])] = column([i](const TrajectoryRecorder::Row& r) { return r.state[i]; });
+  return columns;
+}
+
+py::tuple simulate(const RunOptions& settings, const RunOptions& parameters) {
+  const RunSpec spec = run_spec_from_options(settings, parameters);
+  const auto system = make_system(spec);
+  const auto strategy = make_strategy(spec.method, spec.settings);
+  RunOutcome outcome;
+  {
+    py::gil_scoped_release unlocked;
+    outcome = execute(spec, *system, *strategy);
+  }
+  return py::make_tuple(trajectory_columns(outcome.trajectory), summary_json(spec, *system, outcome).dump());
+}
+
+py::tuple figure3(const RunOptions& settings, const RunOptions& parameters) {
+  const Figure3Spec spec = figure3_spec_from_options(settings, parameters);
+  std::vector<Figure3Curve> curves;
+  {
+    py::gil_scoped_release unlocked;
+    curves = run_figure3(spec, nullptr);
+  }
+  std::ostringstream positions, traces;  // at the precision of the files the program writes
+  positions.precision(17);
+  traces.precision(17);
+  write_figure3_csv(positions, curves);
+  write_figure3_traces_csv(traces, curves);
+  return py::make_tuple(positions.str(), traces.str(), figure3_json(spec, curves).dump());
+}
+
+py::tuple sweep(const RunOptions& settings, const RunOptions& parameters, int default_jobs) {
+  const SweepConfig config = sweep_config_from_options(settings, parameters, default_jobs);
+  SweepResult result;
+  {
+    py::gil_scoped_release unlocked;
+    result = run_sweep(config, nullptr);
+  }
+  std::ostringstream rows;
+  rows.precision(17);
+  write_sweep_csv(rows, result.rows);
+  return py::make_tuple(rows.str(), sweep_json(config, result).dump());
+}
+
+py::list parameters(const std::string& system) {
+  const auto infos = parse_system_kind(system) == SystemKind::actuator ? describe(ActuatorParameters{})
+                                                                       : describe(OscillatorParameters{});
+  py::list out;
+  for (const auto& info : infos) out.append(py::make_tuple(info.name, info.current, info.allowed));
+  return out;
+}
+
+py::list scenario_list() {
+  py::list out;
+  for (const Scenario& s : scenarios()) out.append(py::make_tuple(s.name, s.summary, s.settings));
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_frictionlab, m) {
+  m.doc() = "frictionlab's C++ core; use the frictionlab package";
+  // Bad input is a ValueError naming the field, as the command line's exit 2;
+  // a solver failure a RuntimeError naming the SUNDIALS flag and the time.
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<SolverError>(m, "SolverError", PyExc_RuntimeError);
+  m.def("simulate", &simulate);
+  m.def("figure3", &figure3);
+  m.def("sweep", &sweep);
+  m.def("parameters", &parameters);
+  m.def("scenarios", &scenario_list);
+  m.def("is_run_setting", &is_run_setting);
+  m.def("is_figure3_setting", &is_figure3_setting);
+  m.def("is_sweep_setting", &is_sweep_setting);
+  m.def("mode_names", [] {  // indexed by the enum's value, as the codes are
+    std::vector<std::string> names(3);
+    for (FrictionMode mode : {FrictionMode::slip_forward, FrictionMode::stuck, FrictionMode::slip_backward})
+      names.at(static_cast<std::size_t>(mode)) = to_string(mode);
+    return names;
+  });
+  m.def("version", [] { return std::string(kVersion); });
+}

@@ -1,0 +1,97 @@
+"""The Python module against the command line: the same runs, names, defaults and errors."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import frictionlab
+
+CLI = os.environ["FRICTIONLAB_CLI"]
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True)
+
+
+def test_a_run_gives_the_command_lines_trajectory_and_summary(tmp_path):
+    csv, stats = tmp_path / "run.csv", tmp_path / "run.json"
+    done = cli("simulate", "--method", "event-cvode", "--rtol", "1e-9", "--set", "jack_mass_kg=0.1",
+               "--out", str(csv), "--stats", str(stats))
+    assert done.returncode == 0, done.stderr
+    r = frictionlab.simulate(method="event-cvode", rtol=1e-9, jack_mass_kg=0.1)
+    expected = pd.read_csv(csv)
+    assert list(r.trajectory.columns) == list(expected.columns)
+    assert len(r.trajectory) == len(expected) == 6001
+    for column in expected.columns:
+        if column == "mode":
+            assert (r.trajectory[column].astype(str) == expected[column]).all()
+        else:
+            np.testing.assert_allclose(r.trajectory[column], expected[column], rtol=1e-12, atol=1e-300)
+    summary = json.loads(stats.read_text())
+    for key in summary:
+        if key != "wall_s":
+            assert r.stats[key] == summary[key], key
+
+
+def test_a_scenario_and_a_methods_own_parameter_are_keywords_too():
+    r = frictionlab.simulate(scenario="sine-tracking", method="karnopp-fixed", karnopp_band_m_per_s=1e-3, t_end_s=0.3)
+    assert r.stats["scenario"] == "sine-tracking"
+    assert r.stats["method_parameters"] == {"karnopp_band_m_per_s": 1e-3}
+    assert r.stats["t_end_s"] == 0.3
+    assert r.stats["parameters"]["command_shape"] == "sine"
+
+
+@pytest.mark.parametrize("options, field", [
+    (dict(jack_mass_kg=-1.0), "jack_mass_kg"),
+    (dict(dynamic_friction_N=2000), "dynamic_friction_N"),
+    (dict(step_s=0), "--step-s"),
+    (dict(method="karnopp-maybe"), "--method"),
+    (dict(no_such_parameter=1), "no_such_parameter"),
+    (dict(jack_mass_kg=float("nan")), "jack_mass_kg"),
+    (dict(scenario="nope"), "--scenario"),
+])
+def test_bad_input_raises_value_error_naming_the_field(options, field):
+    with pytest.raises(ValueError, match=field):
+        frictionlab.simulate(**options)
+
+
+def test_a_solver_failure_is_a_runtime_error_with_its_flag():
+    with pytest.raises(RuntimeError, match="TOO_MUCH_WORK"):
+        frictionlab.simulate(method="event-cvode", max_steps=3)
+
+
+def test_figure3_gives_the_command_lines_curves(tmp_path):
+    done = cli("figure3", "--masses", "0.1,1", "--no-plot", "--out", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    f = frictionlab.figure3(masses=[0.1, 1])
+    expected = pd.read_csv(tmp_path / "figure3.csv")
+    assert list(f.positions.columns) == list(expected.columns)
+    np.testing.assert_allclose(f.positions.to_numpy(), expected.to_numpy(), rtol=1e-12)
+    assert [c["column"] for c in f.stats["curves"]] == ["first_order", "mass_0.1kg", "mass_1kg"]
+
+
+def test_a_sweep_gives_its_rows_as_a_data_frame(tmp_path):
+    out = tmp_path / "sweep.csv"
+    options = ["--systems", "oscillator", "--methods", "borello-fixed,event-cvode", "--masses", "1",
+               "--steps", "1e-5", "--rtols", "1e-6", "--repeats", "1", "--jobs", "1"]
+    done = cli("sweep", *options, "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    s = frictionlab.sweep(systems="oscillator", methods=["borello-fixed", "event-cvode"], masses=[1], steps=[1e-5],
+                          rtols=[1e-6], repeats=1, jobs=1)
+    expected = pd.read_csv(out)
+    assert list(s.rows.columns) == list(expected.columns)
+    assert list(s.rows.status) == ["ok", "ok"]
+    np.testing.assert_allclose(s.rows.err_linf_m, expected.err_linf_m, rtol=1e-12)
+    assert s.stats["cases"] == 2
+    with pytest.raises(ValueError, match="--methods"):
+        frictionlab.sweep(methods=[])
+
+
+def test_parameters_and_scenarios_are_the_command_lines():
+    listed = [line.split(" = ")[0] for line in cli("parameters").stdout.splitlines()]
+    assert list(frictionlab.parameters().name) == listed
+    assert frictionlab.parameters().set_index("name").loc["jack_mass_kg", "default"] == "1"
+    assert [s["name"] for s in frictionlab.scenarios()][:2] == ["figure3-step", "sine-tracking"]
