@@ -54,16 +54,6 @@ add_test(NAME notebook_work_precision
           ${PROJECT_SOURCE_DIR}/notebooks/work_precision.ipynb)
 set_tests_properties(notebook_work_precision PROPERTIES FIXTURES_REQUIRED sweep_data TIMEOUT 300)
 
-add_test(NAME notebook_data_scenarios
-  COMMAND frictionlab_cli scenarios --dt-out 1e-3 --out ${notebook_data}/scenarios)
-set_tests_properties(notebook_data_scenarios PROPERTIES FIXTURES_SETUP scenarios_data)
-add_test(NAME notebook_scenarios
-  COMMAND ${CMAKE_COMMAND} -E env SCENARIOS_DIR=${notebook_data}/scenarios
-          /usr/bin/jupyter nbconvert --to notebook --execute
-          --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
-          ${PROJECT_SOURCE_DIR}/notebooks/scenarios.ipynb)
-set_tests_properties(notebook_scenarios PROPERTIES FIXTURES_REQUIRED scenarios_data TIMEOUT 300)
-
 # cmake --install and a consumer project built with find_package(frictionlab).
 # (Not in a sanitized build: the consumer would need the sanitizer runtime too.)
 if(NOT FRICTIONLAB_SANITIZE)
@@ -79,4 +69,11 @@ if(FRICTIONLAB_PYTHON_PATH)
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH} FRICTIONLAB_CLI=$<TARGET_FILE:frictionlab_cli>
             /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300)
+  # The scenarios notebook runs its simulations through the module.
+  add_test(NAME notebook_scenarios
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH}
+            /usr/bin/jupyter nbconvert --to notebook --execute
+            --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
+            ${PROJECT_SOURCE_DIR}/notebooks/scenarios.ipynb)
+  set_tests_properties(notebook_scenarios PROPERTIES TIMEOUT 300)
 endif()

@@ -327,3 +327,22 @@ TEST(Cli, EmptyAxesAndBadFigure3MethodsAreRefusedBeforeAnythingIsCreated) {
   }
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
+
+TEST(Cli, ScenariosRunsEveryChosenMethodOnEveryChosenScenarioAndWritesBothFiles) {
+  const std::string dir = temp("scenarios");
+  std::filesystem::remove_all(dir);
+  const Outcome o = frictionlab("scenarios --scenarios sine-tracking,hold-under-load --methods event-cvode,borello-fixed "
+                                "--dt-out 1e-2 --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
+  const auto summary = nlohmann::json::parse(std::ifstream(dir + "/scenarios.json"));
+  ASSERT_EQ(summary["runs"].size(), 4u);
+  EXPECT_EQ(summary["runs"][0]["scenario"], "sine-tracking");
+  EXPECT_EQ(summary["runs"][0]["summary"]["tracking"]["stick_slip_transitions"], 9);
+  EXPECT_EQ(summary["runs"][3]["summary"]["events"][0]["cause"], "breakaway");
+  std::ifstream csv(dir + "/scenarios.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "scenario,method,t_s,command_m,load_N,x_m,v_m_per_s,mode,friction_N");
+  EXPECT_EQ(frictionlab("scenarios --scenarios nope --out " + dir + "/x").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x"));
+}

@@ -93,3 +93,16 @@ def parameters(system="actuator"):
 def scenarios():
     """The named scenarios: name, summary and the parameters each sets."""
     return [dict(name=n, summary=s, settings=dict(v)) for n, s, v in _core.scenarios()]
+
+
+def methods():
+    """The registered methods: name, family, accuracy knob and summary."""
+    return pd.DataFrame(_core.methods(), columns=["name", "family", "accuracy_knob", "summary"])
+
+
+def inputs(times, **options):
+    """The actuator's command and load L(t) (the load without its stiffness term) at the given times,
+    for the same options simulate() takes (a scenario, parameters)."""
+    times = [float(t) for t in times]
+    command, load = _core.inputs(*_split(options, _core.is_run_setting), times)
+    return pd.DataFrame({"t_s": times, "command_m": command, "load_N": load})

@@ -86,6 +86,28 @@ py::tuple sweep(const RunOptions& settings, const RunOptions& parameters, int de
   return py::make_tuple(rows.str(), sweep_json(config, result).dump());
 }
 
+// The actuator's command and external load (position-dependent part at x = 0
+// left out) at the given times, right limits at corners.
+py::tuple inputs(const RunOptions& settings, const RunOptions& parameters, const std::vector<double>& times) {
+  const RunSpec spec = run_spec_from_options(settings, parameters);
+  if (spec.system != SystemKind::actuator) throw InputError("inputs: only the actuator has a command and a load");
+  make_system(spec);  // validates
+  const InputSignal command = command_signal(spec.actuator), load = load_signal(spec.actuator);
+  std::vector<double> c, l;
+  for (double t : times) {
+    c.push_back(command.value_at(t));
+    l.push_back(load.value_at(t));
+  }
+  return py::make_tuple(c, l);
+}
+
+py::list method_list() {
+  py::list out;
+  for (const MethodInfo& m : methods())
+    out.append(py::make_tuple(m.name, to_string(m.family), m.accuracy.name, m.summary));
+  return out;
+}
+
 py::list parameters(const std::string& system) {
   const auto infos = parse_system_kind(system) == SystemKind::actuator ? describe(ActuatorParameters{})
                                                                        : describe(OscillatorParameters{});
@@ -113,6 +135,8 @@ PYBIND11_MODULE(_frictionlab, m) {
   m.def("sweep", &sweep);
   m.def("parameters", &parameters);
   m.def("scenarios", &scenario_list);
+  m.def("methods", &method_list);
+  m.def("inputs", &inputs);
   m.def("is_run_setting", &is_run_setting);
   m.def("is_figure3_setting", &is_figure3_setting);
   m.def("is_sweep_setting", &is_sweep_setting);
