@@ -26,6 +26,7 @@ find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode ida arkode nvecserial s
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(CLI11 2 REQUIRED CONFIG)  # the command line's parser (libcli11-dev)
 
 # The library: the model, the friction strategies, the solvers and the I/O. Every
 # method is one file in src/strategies/ (picked up here) plus its registry entry.
@@ -84,7 +85,7 @@ target_compile_definitions(frictionlab_cli PRIVATE
   FRICTIONLAB_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_DATADIR}/frictionlab/plot_figure3.py")
 set_target_properties(frictionlab_cli PROPERTIES OUTPUT_NAME frictionlab)
 target_compile_options(frictionlab_cli PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(frictionlab_cli PRIVATE frictionlab)
+target_link_libraries(frictionlab_cli PRIVATE frictionlab CLI11::CLI11)
 
 # cmake --install: the library, its public headers, the program, the plot
 # script and a CMake package (find_package(frictionlab) -> frictionlab::frictionlab).

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
-  libsundials-dev libeigen3-dev libtomlplusplus-dev nlohmann-json3-dev
+  libsundials-dev libeigen3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-pandas
   jupyter-nbconvert python3-ipykernel

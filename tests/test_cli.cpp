@@ -346,3 +346,22 @@ TEST(Cli, ScenariosRunsEveryChosenMethodOnEveryChosenScenarioAndWritesBothFiles)
   EXPECT_EQ(frictionlab("scenarios --scenarios nope --out " + dir + "/x").exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/x"));
 }
+
+TEST(Cli, AMisspeltOptionGetsTheNearestKnownOneAndHelpShowsTheDefaults) {
+  Outcome o = frictionlab("simulate --step 1e-5");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("unknown option '--step'; did you mean '--step-s'?"), std::string::npos) << o.stderr_text;
+  o = frictionlab("sweep --mases 1");
+  EXPECT_NE(o.stderr_text.find("did you mean '--masses'?"), std::string::npos) << o.stderr_text;
+  o = frictionlab("simulate --xyzzy-plugh 1");
+  EXPECT_EQ(o.stderr_text.find("did you mean"), std::string::npos) << o.stderr_text;  // nothing near
+  o = frictionlab("simulate --rtol");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("--rtol"), std::string::npos) << o.stderr_text;
+  const Outcome help = frictionlab("simulate --help");
+  EXPECT_NE(help.stdout_text.find("--step-s SECONDS=1e-5"), std::string::npos) << help.stdout_text;
+  EXPECT_NE(help.stdout_text.find("--karnopp-band V=0.0001"), std::string::npos);
+  EXPECT_EQ(frictionlab("").exit_code, 2);
+  EXPECT_EQ(frictionlab("frobnicate").exit_code, 2);
+}

@@ -10,6 +10,7 @@
 
 #include "frictionlab/figure3.hpp"
 #include "frictionlab/run.hpp"
+#include "frictionlab/scenario_runs.hpp"
 #include "frictionlab/sweep.hpp"
 
 namespace frictionlab {
@@ -41,6 +42,11 @@ bool is_figure3_setting(const std::string& name);
 // system's parameters. Every method, rung and parameter value is checked.
 SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptions& parameters, int default_jobs);
 bool is_sweep_setting(const std::string& name);
+
+// scenarios: scenarios, methods (comma lists), model, step_s, rtol, atol,
+// dt_out, config; parameters override every scenario's. Every run is built
+// (so checked) before it returns.
+ScenarioRunsSpec scenario_runs_from_options(const RunOptions& settings, const RunOptions& parameters);
 
 // "a,b,,c" -> {"a", "b", "c"}.
 std::vector<std::string> split_list(const std::string& text);

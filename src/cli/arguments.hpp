@@ -1,54 +1,138 @@
-// A small, strict argv walker: every option is known, every value is present.
+// The program's command line on CLI11: each subcommand registers its options
+// here as text, and hands them by name to the library's option parsers
+// (frictionlab/options.hpp), which check every value and say what is wrong in
+// one line naming the field. CLI11 does the walking, --name=value, help with
+// defaults, and the missing-value errors.
 #pragma once
 
 #include <algorithm>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "frictionlab/options.hpp"
+#include "frictionlab/parameter_table.hpp"
 #include "frictionlab/parameters.hpp"
 #include "frictionlab/scenarios.hpp"
 #include "frictionlab/strategy.hpp"
 
 namespace frictionlab::cli {
 
-class Arguments {
- public:
-  Arguments(int argc, char** argv, int first) : args_(argv + first, argv + argc) {}
-  bool done() const { return index_ >= args_.size(); }
-  const std::string& peek() const { return args_[index_]; }
-  std::string next() { return args_[index_++]; }
-  // The value of the option just read: "--name VALUE" or "--name=VALUE".
-  std::string value_of(std::string& option) {
-    if (auto eq = option.find('='); eq != std::string::npos) {
-      std::string value = option.substr(eq + 1);
-      option = option.substr(0, eq);
-      return value;
+// The known option nearest to a misspelt one ("" when none is near).
+inline std::string nearest_option(const std::string& given, const std::vector<std::string>& known) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = up;
+      }
     }
-    if (done()) throw InputError(option + ": a value is required");
-    return next();
+    return row[b.size()];
+  };
+  std::string best;
+  std::size_t best_distance = 3;  // more than two edits away is no suggestion
+  for (const auto& k : known)
+    if (const std::size_t d = distance(given, k); d < best_distance) best = k, best_distance = d;
+  return best;
+}
+
+class Command {
+ public:
+  Command(CLI::App& root, const std::string& name, const std::string& description)
+      : app_(root.add_subcommand(name, description)), name_(name) {
+    app_->allow_extras();  // unknown options are ours to name (check_unknown)
+    app_->get_formatter()->column_width(34);
+  }
+  CLI::App& app() { return *app_; }
+
+  // --NAME for the setting `name` (its '_' written '-'), taken as text.
+  CLI::Option* setting(const std::string& name, const std::string& type, const std::string& description,
+                       const std::string& default_text = "") {
+    std::string option = "--" + name;
+    std::replace(option.begin(), option.end(), '_', '-');
+    return add(name, option, type, description, default_text);
+  }
+  // Every registered method's own parameter, under its option (--karnopp-band).
+  void method_parameters() {
+    for (const MethodInfo& m : methods())
+      for (const MethodParameter& p : m.parameters) {
+        std::ostringstream d;
+        d << m.name << ": " << p.meaning << " (" << p.name << ")";
+        std::ostringstream value;
+        value << p.default_value;
+        add(p.name, p.option, "V", d.str(), value.str());
+      }
+  }
+  // --set NAME=VALUE, repeatable.
+  void parameter_assignments(const std::string& description) {
+    auto* o = app_->add_option("--set", sets_, description)->type_name("NAME=VALUE");
+    known_.push_back(o->get_name());
+  }
+  CLI::Option* flag(const std::string& option, bool& value, const std::string& description) {
+    auto* o = app_->add_flag(option, value, description);
+    known_.push_back(option);
+    return o;
+  }
+  CLI::Option* text(const std::string& option, std::string& value, const std::string& type,
+                    const std::string& description) {
+    auto* o = app_->add_option(option, value, description)->type_name(type)->multi_option_policy(
+        CLI::MultiOptionPolicy::TakeLast);
+    known_.push_back(option);
+    return o;
+  }
+
+  // Throws InputError for what CLI11 could not place: an unknown option,
+  // with the nearest known one when it is a likely misspelling.
+  void check_unknown() const {
+    const std::vector<std::string> extra = app_->remaining();
+    if (extra.empty()) return;
+    const std::string given = extra.front().substr(0, extra.front().find('='));
+    const std::string near = nearest_option(given, known_);
+    throw InputError(name_ + ": unknown option '" + given + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                     " (see 'frictionlab " + name_ + " --help')");
+  }
+  // The settings given, by name, in the order they were registered.
+  RunOptions settings() const {
+    RunOptions out;
+    for (const auto& [name, option] : options_)
+      if (option->count() > 0) out.emplace_back(name, values_.at(name));
+    return out;
+  }
+  RunOptions parameters() const {
+    RunOptions out;
+    for (const auto& assignment : sets_) out.push_back(split_assignment(assignment));
+    return out;
   }
 
  private:
-  std::vector<std::string> args_;
-  std::size_t index_ = 0;
+  CLI::Option* add(const std::string& name, const std::string& option, const std::string& type,
+                   const std::string& description, const std::string& default_text) {
+    auto* o = app_->add_option(option, values_[name], description)
+                  ->type_name(type)
+                  ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    if (!default_text.empty()) o->default_str(default_text);
+    options_.emplace_back(name, o);
+    known_.push_back(option);
+    return o;
+  }
+
+  CLI::App* app_;
+  std::string name_;
+  std::map<std::string, std::string> values_;  // stable addresses for CLI11 to write into
+  std::vector<std::pair<std::string, CLI::Option*>> options_;
+  std::vector<std::string> sets_;
+  std::vector<std::string> known_;
 };
-
-// "--name" or "--name=value" matches name.
-inline bool is_option(const std::string& arg, const char* name) {
-  const std::string n(name);
-  return arg == n || arg.rfind(n + "=", 0) == 0;
-}
-
-// The method parameter whose option this is ("--karnopp-band" or
-// "--karnopp-band=..."), from the registry; null if none.
-inline const MethodParameter* method_parameter_option(const std::string& arg) {
-  for (const MethodInfo& m : methods())
-    for (const MethodParameter& p : m.parameters)
-      if (is_option(arg, p.option.c_str())) return &p;
-  return nullptr;
-}
 
 // The methods, their families, accuracy knobs and own parameters, from the registry.
 inline std::string methods_help() {
@@ -66,20 +150,10 @@ inline std::string methods_help() {
 // The named scenarios with their one-line summaries.
 inline std::string scenarios_help() {
   std::ostringstream s;
-  s << "scenarios (--scenario NAME; docs/model.md, \"Scenarios\"):\n";
+  s << "scenarios (--scenario NAME; docs/model.md, section 8):\n";
   for (const Scenario& sc : scenarios())
     s << "  " << sc.name << std::string(sc.name.size() < 16 ? 16 - sc.name.size() : 1, ' ') << sc.summary << "\n";
   return s.str();
-}
-
-// The option's name as the option parsers take it: "--bulk-moduli=1e9" ->
-// "bulk_moduli"; a method parameter's option ("--karnopp-band") -> its name.
-inline std::string setting_name(const std::string& option) {
-  if (const MethodParameter* own = method_parameter_option(option)) return own->name;
-  if (option.rfind("--", 0) != 0) return "";
-  std::string name = option.substr(2, option.find('=') == std::string::npos ? std::string::npos : option.find('=') - 2);
-  std::replace(name.begin(), name.end(), '-', '_');
-  return name;
 }
 
 }  // namespace frictionlab::cli

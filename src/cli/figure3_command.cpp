@@ -20,26 +20,6 @@
 namespace frictionlab::cli {
 namespace {
 
-const char* kHelp =
-    "usage: frictionlab figure3 [options]\n"
-    "\n"
-    "Reproduces the paper's Figure 3: a step command on the second-order jack at several masses and\n"
-    "on the first-order degraded jack. Writes DIR/figure3.csv (positions), DIR/figure3_traces.csv\n"
-    "(speed and mode of every curve), DIR/figure3.json (per-curve summary) and DIR/figure3.png,\n"
-    "all or nothing.\n"
-    "\n"
-    "  --out DIR                 output folder (default results; created if missing)\n"
-    "  --masses LIST             comma list of jack masses in kg (default 0.1,1,10,100,1000)\n"
-    "  --method NAME             method of the curves of record (default event-cvode)\n"
-    "  --rtol R, --atol A        their tolerances (default 1e-10, 1e-10)\n"
-    "  --overlay NAME            add the curves of a second method, e.g. borello-fixed\n"
-    "  --step-s LIST             comma list of the overlay's fixed steps (default 1e-5), or of its\n"
-    "                            tolerances (rtol = atol fraction) for an adaptive overlay method\n"
-    "  --set NAME=VALUE          set a parameter (repeatable); --config FILE.toml applies first\n"
-    "  --dt-out SECONDS          output grid (default 1e-4)\n"
-    "  --no-plot                 skip the PNG (no Python needed)\n"
-    "  --help                    this text\n";
-
 std::string shell_quote(const std::string& text) {
   std::string quoted = "'";
   for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -66,33 +46,9 @@ std::string plot_script() {
 
 }  // namespace
 
-int figure3_command(int argc, char** argv) {
-  Arguments args(argc, argv, 1);
-  std::string out_dir = "results";
-  RunOptions settings, parameters;
-  bool plot = true;
-  while (!args.done()) {
-    std::string option = args.next();
-    if (option == "--help" || option == "-h") {
-      std::cout << kHelp;
-      return 0;
-    }
-    if (is_option(option, "--out")) {
-      out_dir = args.value_of(option);
-    } else if (is_option(option, "--set")) {
-      parameters.push_back(split_assignment(args.value_of(option)));
-    } else if (option == "--no-plot") {
-      plot = false;
-    } else {
-      const std::string name = setting_name(option);
-      if (!is_figure3_setting(name))
-        throw InputError("figure3: unknown option '" + option.substr(0, option.find('=')) +
-                         "'; see 'frictionlab figure3 --help'");
-      settings.emplace_back(name, args.value_of(option));
-    }
-  }
-  const Figure3Spec spec = figure3_spec_from_options(settings, parameters);  // checked before any work
+namespace {
 
+void run_figure3_command(const Figure3Spec& spec, const std::string& out_dir, bool plot) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError("--out: cannot create '" + out_dir + "': " + ec.message());
@@ -118,10 +74,10 @@ int figure3_command(int argc, char** argv) {
     const std::string command = shell_quote(python) + " " + shell_quote(script) + " --csv " +
                                 shell_quote(csv.temporary_path()) + " --json " + shell_quote(json.temporary_path()) +
                                 " --png " + shell_quote(png->temporary_path());
-    const int status = std::system(command.c_str());
-    if (status != 0)
+    const int exit_status = std::system(command.c_str());
+    if (exit_status != 0)
       throw SolverError("figure3: the plot (" + script + ") failed with status " +
-                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) +
+                        std::to_string(WIFEXITED(exit_status) ? WEXITSTATUS(exit_status) : exit_status) +
                         "; nothing was written (use --no-plot to skip the PNG)");
   }
   std::vector<AtomicFile*> outputs{&csv, &traces, &json};
@@ -130,7 +86,36 @@ int figure3_command(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "figure3: wrote " << out_dir << "/figure3.csv, figure3_traces.csv, figure3.json"
             << (plot ? ", figure3.png" : "") << " (" << curves.size() << " curves) in " << wall << " s\n";
-  return 0;
+}
+
+}  // namespace
+
+void add_figure3_command(CLI::App& root, int& status) {
+  auto command = std::make_shared<Command>(
+      root, "figure3",
+      "Reproduces the paper's Figure 3: a step command on the second-order jack at several masses and on the "
+      "first-order degraded jack. Writes DIR/figure3.csv (positions), DIR/figure3_traces.csv (speed and mode of "
+      "every curve), DIR/figure3.json (per-curve summary) and DIR/figure3.png, all or nothing.");
+  Command& c = *command;
+  auto out_dir = std::make_shared<std::string>("results");
+  c.text("--out", *out_dir, "DIR", "output folder (created if missing)")->default_str("results");
+  c.setting("masses", "LIST", "comma list of jack masses in kg", "0.1,1,10,100,1000");
+  c.setting("method", "NAME", "method of the curves of record", "event-cvode");
+  c.setting("rtol", "R", "its relative tolerance", "1e-10");
+  c.setting("atol", "A", "its absolute tolerance (fraction of each state's scale)", "1e-10");
+  c.setting("overlay", "NAME", "add the curves of a second method, e.g. borello-fixed");
+  c.setting("step_s", "LIST", "the overlay's fixed steps, or its tolerances for an adaptive overlay", "1e-5");
+  c.setting("dt_out", "SECONDS", "output grid", "1e-4");
+  c.setting("config", "FILE", "TOML file of parameters, applied before --set");
+  c.parameter_assignments("set a parameter (repeatable)");
+  auto no_plot = std::make_shared<bool>(false);
+  c.flag("--no-plot", *no_plot, "skip the PNG (no Python needed)");
+  c.app().callback([command, out_dir, no_plot, &status] {
+    command->check_unknown();
+    const Figure3Spec spec = figure3_spec_from_options(command->settings(), command->parameters());
+    run_figure3_command(spec, *out_dir, !*no_plot);
+    status = 0;
+  });
 }
 
 }  // namespace frictionlab::cli

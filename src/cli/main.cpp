@@ -1,54 +1,48 @@
-// frictionlab: the command line. Each subcommand lives in its own file.
-#include <cstring>
+// frictionlab: the command line, on CLI11. Each subcommand lives in its own
+// file; bad input is one line naming the field and exit status 2, a failure
+// exit status 1.
 #include <iostream>
 #include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "frictionlab/parameters.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
 
-namespace {
-
-const char* kUsage =
-    "usage: frictionlab <command> [options]\n"
-    "\n"
-    "Coulomb friction in an electrohydraulic actuator: fixed-step and event-driven simulation.\n"
-    "\n"
-    "commands:\n"
-    "  simulate     run one simulation and write its trajectory (CSV) and summary (JSON)\n"
-    "  figure3      reproduce the paper's Figure 3 (CSV, JSON and PNG)\n"
-    "  sweep        accuracy and cost of every strategy across mass, stiffness and accuracy\n"
-    "  scenarios    every method on the named scenarios (sine tracking, slow ramp, ...)\n"
-    "  parameters   list the parameter names, defaults and allowed ranges\n"
-    "\n"
-    "options:\n"
-    "  --help       this text; 'frictionlab <command> --help' for a command\n"
-    "  --version    the program version\n";
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << kUsage;
-    return 2;
-  }
-  const std::string command = argv[1];
+  CLI::App app("Coulomb friction in an electrohydraulic actuator: fixed-step and event-driven simulation.",
+               "frictionlab");
+  app.set_version_flag("--version", std::string("frictionlab ") + frictionlab::kVersion);
+  app.require_subcommand(1);
+  int status = 0;
+  frictionlab::cli::add_simulate_command(app, status);
+  frictionlab::cli::add_figure3_command(app, status);
+  frictionlab::cli::add_sweep_command(app, status);
+  frictionlab::cli::add_scenarios_command(app, status);
+  frictionlab::cli::add_parameters_command(app, status);
   try {
-    if (command == "--help" || command == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (command == "--version") {
-      std::cout << "frictionlab " << frictionlab::kVersion << "\n";
-      return 0;
-    }
-    if (command == "simulate") return frictionlab::cli::simulate_command(argc - 1, argv + 1);
-    if (command == "sweep") return frictionlab::cli::sweep_command(argc - 1, argv + 1);
-    if (command == "figure3") return frictionlab::cli::figure3_command(argc - 1, argv + 1);
-    if (command == "scenarios") return frictionlab::cli::scenarios_command(argc - 1, argv + 1);
-    if (command == "parameters") return frictionlab::cli::parameters_command(argc - 1, argv + 1);
-    throw frictionlab::InputError("unknown command '" + command + "'; allowed: simulate, figure3, sweep, scenarios, parameters");
+    bool known = false;
+    for (const CLI::App* command : app.get_subcommands({})) known = known || (argc >= 2 && command->check_name(argv[1]));
+    if (argc >= 2 && argv[1][0] != '-' && !known)
+      throw frictionlab::InputError(std::string("unknown command '") + argv[1] +
+                                    "'; allowed: simulate, figure3, sweep, scenarios, parameters");
+    app.parse(argc, argv);
+    return status;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::RequiredError& e) {
+    std::cerr << app.help() << "frictionlab: error: a command is required\n";
+    return 2;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "frictionlab: error: " << e.what() << "\n";
+    return 2;
   } catch (const frictionlab::InputError& error) {
     std::cerr << "frictionlab: error: " << error.what() << "\n";
     return 2;

@@ -12,73 +12,8 @@
 namespace frictionlab::cli {
 namespace {
 
-const char* kHelp =
-    "usage: frictionlab scenarios [options]\n"
-    "\n"
-    "Runs every method on every named scenario (below) and writes DIR/scenarios.csv (one row per\n"
-    "output time: scenario, method, t_s, command_m, load_N, x_m, v_m_per_s, mode, friction_N) and\n"
-    "DIR/scenarios.json (per run: statistics, events, stick-slip transitions and lost motion at each\n"
-    "command reversal), both or neither. notebooks/scenarios.ipynb draws them.\n"
-    "\n"
-    "  --out DIR                 output folder (default results/scenarios; created if missing)\n"
-    "  --scenarios LIST          default all\n"
-    "  --methods LIST            default all\n"
-    "  --model second-order|first-order\n"
-    "  --step-s SECONDS          fixed step of fixed-step methods (default 1e-5)\n"
-    "  --rtol R, --atol A        tolerances of adaptive methods (default 1e-8, 1e-10)\n"
-    "  --set NAME=VALUE          override a parameter in every scenario (repeatable);\n"
-    "                            --config FILE.toml sets the base before the scenarios\n"
-    "  --dt-out SECONDS          output grid (default 1e-4)\n"
-    "  --help                    this text\n";
+int run_scenarios_command(const ScenarioRunsSpec& spec, const std::string& out_dir) {
 
-}  // namespace
-
-int scenarios_command(int argc, char** argv) {
-  Arguments args(argc, argv, 1);
-  ScenarioRunsSpec spec;
-  std::string out_dir = "results/scenarios";
-  std::optional<std::string> config;
-  while (!args.done()) {
-    std::string option = args.next();
-    if (option == "--help" || option == "-h") {
-      std::cout << kHelp << "\n" << scenarios_help() << "\n" << methods_help();
-      return 0;
-    }
-    if (is_option(option, "--out")) {
-      out_dir = args.value_of(option);
-    } else if (is_option(option, "--scenarios")) {
-      spec.scenarios.clear();
-      for (const auto& name : split_list(args.value_of(option))) spec.scenarios.push_back(find_scenario(name).name);
-    } else if (is_option(option, "--methods")) {
-      spec.methods = split_list(args.value_of(option));
-    } else if (is_option(option, "--model")) {
-      spec.model = parse_jack_model(args.value_of(option));
-    } else if (is_option(option, "--step-s")) {
-      const std::string text = args.value_of(option);
-      spec.settings.step_s = parse_number("--step-s", text);
-      if (!(spec.settings.step_s > 0.0) || !std::isfinite(spec.settings.step_s))
-        throw InputError("--step-s = " + text + " is out of range; allowed: > 0, finite");
-    } else if (is_option(option, "--rtol")) {
-      spec.settings.rtol = parse_number("--rtol", args.value_of(option));
-    } else if (is_option(option, "--atol")) {
-      spec.settings.atol = parse_number("--atol", args.value_of(option));
-    } else if (is_option(option, "--set")) {
-      spec.overrides.push_back(split_assignment(args.value_of(option)));
-    } else if (is_option(option, "--config")) {
-      config = args.value_of(option);
-    } else if (is_option(option, "--dt-out")) {
-      spec.dt_out_s = parse_number("--dt-out", args.value_of(option));
-      if (!(spec.dt_out_s > 0.0) || !std::isfinite(spec.dt_out_s))
-        throw InputError("--dt-out is out of range; allowed: > 0, finite");
-    } else {
-      throw InputError("scenarios: unknown option '" + option + "'; see 'frictionlab scenarios --help'");
-    }
-  }
-  if (config) {
-    RunSpec base;
-    apply_config_file(base, *config);
-    spec.base = base.actuator;
-  }
   const std::size_t total = plan_scenario_runs(spec).size();  // every run validated before any work
 
   std::error_code ec;
@@ -103,6 +38,34 @@ int scenarios_command(int argc, char** argv) {
   std::cout << "scenarios: " << runs.size() << " runs (" << failed << " failed) on " << spec.scenarios.size()
             << " scenarios; wrote " << out_dir << "/scenarios.csv and scenarios.json\n";
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+void add_scenarios_command(CLI::App& root, int& status) {
+  auto command = std::make_shared<Command>(
+      root, "scenarios",
+      "Runs every method on every named scenario and writes DIR/scenarios.csv (one row per output time: scenario, "
+      "method, t_s, command_m, load_N, x_m, v_m_per_s, mode, friction_N) and DIR/scenarios.json (per run: "
+      "statistics, events, stick-slip transitions and the lost motion at each command reversal), both or neither.");
+  Command& c = *command;
+  auto out_dir = std::make_shared<std::string>("results/scenarios");
+  c.text("--out", *out_dir, "DIR", "output folder (created if missing)")->default_str("results/scenarios");
+  c.setting("scenarios", "LIST", "the scenarios (below)", "all");
+  c.setting("methods", "LIST", "the methods (see 'simulate --help')", "all");
+  c.setting("model", "second-order|first-order", "the jack model", "second-order");
+  c.setting("step_s", "SECONDS", "fixed step of fixed-step methods", "1e-5");
+  c.setting("rtol", "R", "relative tolerance of adaptive methods", "1e-8");
+  c.setting("atol", "A", "absolute tolerance of adaptive methods", "1e-10");
+  c.setting("dt_out", "SECONDS", "output grid", "1e-4");
+  c.setting("config", "FILE.toml", "parameters of the base, before the scenarios");
+  c.parameter_assignments("override a parameter in every scenario (repeatable)");
+  c.app().footer("\n" + scenarios_help());
+  c.app().callback([command, out_dir, &status] {
+    command->check_unknown();
+    const ScenarioRunsSpec spec = scenario_runs_from_options(command->settings(), command->parameters());
+    status = run_scenarios_command(spec, *out_dir);
+  });
 }
 
 }  // namespace frictionlab::cli

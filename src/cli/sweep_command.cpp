@@ -19,57 +19,7 @@
 namespace frictionlab::cli {
 namespace {
 
-const char* kHelp =
-    "usage: frictionlab sweep [options]\n"
-    "\n"
-    "Accuracy and cost of every friction strategy over system x model x method x mass x oil\n"
-    "stiffness x accuracy ladder, each run against a cached event-driven reference. Writes one CSV\n"
-    "row per case that applies and a JSON with the environment and the combinations that do not apply.\n"
-    "\n"
-    "  --config FILE.toml        select subsets and pin parameters (see docs/results.md)\n"
-    "  --systems LIST            actuator,oscillator\n"
-    "  --scenarios LIST          the actuator's named scenarios (default all; see 'simulate --help')\n"
-    "  --models LIST             second-order,first-order\n"
-    "  --methods LIST            any of the methods below (default all)\n"
-    "  --masses LIST             kg (default 1e-3,1e-2,0.1,1,10,100,1000,1e4)\n"
-    "  --bulk-moduli LIST        Pa, inf = incompressible (default 1e8,1e9,1e10,1e11,inf)\n"
-    "  --steps LIST              fixed-step ladder, s (default 1e-4,3e-5,1e-5,3e-6,1e-6,3e-7,1e-7,3e-8)\n"
-    "  --rtols LIST              adaptive ladder (default 1e-3,1e-4,...,1e-10)\n"
-    "  --set NAME=VALUE          pin a parameter of the contract (repeatable)\n"
-    "  --repeats N               wall time is the median of N runs (default 3)\n"
-    "  --jobs N                  parallel cases (default: the machine's cores)\n"
-    "  --cache DIR               reference cache folder (default: none, in memory)\n"
-    "  --out FILE.csv            (default results/sweep.csv); FILE.json is written beside it\n"
-    "  --PARAMETER-OPTION LIST   an axis of a method's own parameter, e.g. --karnopp-band 1e-4,1e-3\n"
-    "  --help                    this text\n";
-
-}  // namespace
-
-int sweep_command(int argc, char** argv) {
-  Arguments args(argc, argv, 1);
-  std::string out_path = "results/sweep.csv";
-  RunOptions settings, parameters;
-  while (!args.done()) {
-    std::string option = args.next();
-    if (option == "--help" || option == "-h") {
-      std::cout << kHelp << "\n" << methods_help();
-      return 0;
-    }
-    if (is_option(option, "--set")) {
-      parameters.push_back(split_assignment(args.value_of(option)));
-    } else if (is_option(option, "--out")) {
-      out_path = args.value_of(option);
-    } else {
-      const std::string name = setting_name(option);
-      if (!is_sweep_setting(name))
-        throw InputError("sweep: unknown option '" + option.substr(0, option.find('=')) +
-                         "'; see 'frictionlab sweep --help'");
-      settings.emplace_back(name, args.value_of(option));
-    }
-  }
-  const SweepConfig config = sweep_config_from_options(
-      settings, parameters, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-
+void run_sweep_command(const SweepConfig& config, const std::string& out_path) {
   const std::string json_path = out_path.size() > 4 && out_path.substr(out_path.size() - 4) == ".csv"
                                     ? out_path.substr(0, out_path.size() - 4) + ".json"
                                     : out_path + ".json";
@@ -100,7 +50,41 @@ int sweep_command(int argc, char** argv) {
             << " not applicable, " << result.rows.size() - ran - not_applicable << " failed; " << excluded
             << " combinations that do not apply listed in the JSON) in " << result.wall_s
             << " s; wrote " << out_path << " and " << json_path << "\n";
-  return 0;
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& root, int& status) {
+  auto command = std::make_shared<Command>(
+      root, "sweep",
+      "Accuracy and cost of every friction strategy over system x scenario x model x method x mass x oil "
+      "stiffness x accuracy ladder, each run against a cached event-driven reference. Writes one CSV row per case "
+      "that applies and a JSON with the environment and the combinations that do not apply.");
+  Command& c = *command;
+  c.setting("config", "FILE.toml", "select subsets and pin parameters (see docs/results.md)");
+  c.setting("systems", "LIST", "actuator,oscillator", "actuator,oscillator");
+  c.setting("scenarios", "LIST", "the actuator's named scenarios (see 'simulate --help')", "all");
+  c.setting("models", "LIST", "second-order,first-order", "second-order,first-order");
+  c.setting("methods", "LIST", "any of the methods below", "all");
+  c.setting("masses", "LIST", "kg", "1e-3,1e-2,0.1,1,10,100,1000,1e4");
+  c.setting("bulk_moduli", "LIST", "Pa, inf = incompressible", "1e8,1e9,1e10,1e11,inf");
+  c.setting("steps", "LIST", "fixed-step ladder, s", "1e-4,3e-5,1e-5,3e-6,1e-6,3e-7,1e-7,3e-8");
+  c.setting("rtols", "LIST", "adaptive ladder", "1e-3,1e-4,...,1e-10");
+  c.setting("repeats", "N", "wall time is the median of N runs", "3");
+  c.setting("jobs", "N", "parallel cases", "the machine's cores");
+  c.setting("cache", "DIR", "reference cache folder (default: none, in memory)");
+  c.parameter_assignments("pin a parameter of either system (repeatable)");
+  auto out_path = std::make_shared<std::string>("results/sweep.csv");
+  c.text("--out", *out_path, "FILE.csv", "FILE.json is written beside it")->default_str("results/sweep.csv");
+  c.method_parameters();  // each an axis: a comma list of values
+  c.app().footer("\n" + methods_help());
+  c.app().callback([command, out_path, &status] {
+    command->check_unknown();
+    const SweepConfig config = sweep_config_from_options(
+        command->settings(), command->parameters(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    run_sweep_command(config, *out_path);
+    status = 0;
+  });
 }
 
 }  // namespace frictionlab::cli

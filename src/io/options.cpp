@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "frictionlab/parameter_table.hpp"
+#include "frictionlab/scenario_runs.hpp"
 #include "frictionlab/scenarios.hpp"
 #include "frictionlab/sweep.hpp"
 
@@ -255,6 +256,38 @@ Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptio
     throw InputError("--dt-out is out of range; allowed: > 0, finite");
   make_strategy(spec.method, spec.settings);
   if (!spec.overlay_method.empty()) make_strategy(spec.overlay_method, spec.settings);
+  return spec;
+}
+
+}  // namespace frictionlab
+
+namespace frictionlab {
+
+ScenarioRunsSpec scenario_runs_from_options(const RunOptions& settings, const RunOptions& parameters) {
+  ScenarioRunsSpec spec;
+  RunOptions common;  // the settings a single run takes, checked as simulate checks them
+  for (const auto& [name, value] : settings) {
+    if (name == "scenarios") {
+      spec.scenarios.clear();
+      for (const auto& s : split_list(value)) spec.scenarios.push_back(find_scenario(s).name);
+    } else if (name == "methods") {
+      spec.methods = split_list(value);
+    } else if (name == "config") {
+      RunSpec base;
+      apply_config_file(base, value);
+      spec.base = base.actuator;
+    } else if (name == "model" || name == "step_s" || name == "rtol" || name == "atol" || name == "dt_out") {
+      common.emplace_back(name, value);
+    } else {
+      throw InputError("scenarios: unknown option '" + option_name(name) + "'; see 'frictionlab scenarios --help'");
+    }
+  }
+  const RunSpec run = run_spec_from_options(common, {});
+  spec.model = run.model;
+  spec.settings = run.settings;
+  spec.dt_out_s = run.dt_out_s;
+  spec.overrides = parameters;
+  plan_scenario_runs(spec);  // every run built, so every value checked, before any work
   return spec;
 }
 
