@@ -104,7 +104,12 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_pair("--set command_shape=table", "command_table_file"),
                       std::make_pair("--set command_table_file=/nonexistent/c.csv", "command_table_file"),
                       std::make_pair("--set load_shape=ramp --set load_rate_N_per_s=0", "load_rate_N_per_s"),
-                      std::make_pair("--scenario chirp --set command_frequency_end_Hz=-1", "command_frequency_end_Hz")));
+                      std::make_pair("--scenario chirp --set command_frequency_end_Hz=-1", "command_frequency_end_Hz"),
+                      // Every setting is checked, whichever method reads it.
+                      std::make_pair("--method borello-fixed --rtol -1", "--rtol"),
+                      std::make_pair("--method event-cvode --step-s 0", "--step-s"),
+                      std::make_pair("--system oscillator --model first-order", "--model first-order"),
+                      std::make_pair("--set flow_law=1.5x", "flow_law")));
 
 TEST(Cli, AnUnsortedCommandTableIsRefusedNamingTheFileAndTheRowAndNothingIsWritten) {
   const std::string table = temp("unsorted.csv"), out = temp("run.csv");

@@ -113,6 +113,10 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
       throw InputError("simulate: unknown option '" + field + "'; see 'frictionlab simulate --help'");
     }
   }
+  const bool model_given = std::any_of(settings.begin(), settings.end(), [](const auto& s) { return s.first == "model"; });
+  if (spec.system == SystemKind::oscillator && model_given && spec.model != JackModel::second_order)
+    throw InputError("--model first-order: the oscillator has no first-order model; allowed with --system oscillator: "
+                     "second-order");
   if (!spec.scenario.empty()) {
     if (spec.system != SystemKind::actuator)
       throw InputError("--scenario " + spec.scenario + ": scenarios set the actuator's inputs; --system is oscillator");

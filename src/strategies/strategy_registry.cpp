@@ -149,11 +149,10 @@ std::string number(double x) {
   return buffer;
 }
 
-void validate_family_settings(const MethodInfo& m, const StrategySettings& s) {
-  if (m.family == MethodFamily::fixed_step) {
-    if (!(s.step_s > 0.0) || !std::isfinite(s.step_s)) throw InputError("--step-s: must be > 0 and finite");
-    return;
-  }
+// Every setting is checked whichever method reads it: a value out of range is
+// a mistake even where it has no effect.
+void validate_family_settings(const MethodInfo&, const StrategySettings& s) {
+  if (!(s.step_s > 0.0) || !std::isfinite(s.step_s)) throw InputError("--step-s: must be > 0 and finite");
   if (!(s.rtol > 0.0 && s.rtol < 1.0)) throw InputError("--rtol is out of range; allowed: > 0 and < 1");
   if (!(s.atol > 0.0) || !std::isfinite(s.atol)) throw InputError("--atol is out of range; allowed: > 0, finite");
   if (s.max_events < 1) throw InputError("--max-events is out of range; allowed: >= 1");
