@@ -30,19 +30,10 @@ target_compile_definitions(frictionlab_tests PRIVATE
 add_dependencies(frictionlab_tests frictionlab_cli)
 gtest_discover_tests(frictionlab_tests DISCOVERY_TIMEOUT 60)
 
-# Every notebook runs headless on data the program writes; a failing cell fails the test.
+# Every notebook runs headless; a failing cell fails the test. figure3 and
+# scenarios compute through the Python module (below); work_precision reads a
+# sweep the program writes, as a study's would.
 set(notebook_data ${CMAKE_BINARY_DIR}/notebook-data)
-add_test(NAME notebook_data_figure3
-  COMMAND frictionlab_cli figure3 --out ${notebook_data}/figure3 --no-plot
-          --overlay borello-fixed --step-s 1e-5,2e-6,1e-6)
-set_tests_properties(notebook_data_figure3 PROPERTIES FIXTURES_SETUP figure3_data)
-add_test(NAME notebook_figure3
-  COMMAND ${CMAKE_COMMAND} -E env FIGURE3_DIR=${notebook_data}/figure3
-          /usr/bin/jupyter nbconvert --to notebook --execute
-          --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
-          ${PROJECT_SOURCE_DIR}/notebooks/figure3.ipynb)
-set_tests_properties(notebook_figure3 PROPERTIES FIXTURES_REQUIRED figure3_data TIMEOUT 300)
-
 add_test(NAME notebook_data_sweep
   COMMAND frictionlab_cli sweep --scenarios figure3-step --masses 0.01,1,1000 --bulk-moduli 1e9,inf --steps 1e-5,1e-6
           --rtols 1e-6,1e-9 --repeats 1 --jobs 2 --out ${notebook_data}/sweep/sweep.csv)
@@ -69,7 +60,13 @@ if(FRICTIONLAB_PYTHON_PATH)
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH} FRICTIONLAB_CLI=$<TARGET_FILE:frictionlab_cli>
             /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300)
-  # The scenarios notebook runs its simulations through the module.
+  # The figure3 and scenarios notebooks run their simulations through the module.
+  add_test(NAME notebook_figure3
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH}
+            /usr/bin/jupyter nbconvert --to notebook --execute
+            --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
+            ${PROJECT_SOURCE_DIR}/notebooks/figure3.ipynb)
+  set_tests_properties(notebook_figure3 PROPERTIES TIMEOUT 300)
   add_test(NAME notebook_scenarios
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH}
             /usr/bin/jupyter nbconvert --to notebook --execute
