@@ -113,7 +113,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
   ArmedRoots integrated(problem);
   const std::unique_ptr<Integrator> integrator = make_integrator(integrated);
 
-  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe;
+  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe, g_start, g_end, g_mid;
   double t = 0.0;
   int segment = segment_at(t);
   problem.set_input_segment(segment);
@@ -143,6 +143,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     integrator->restart(t, y.data(), problem.guard_directions(), stop_time);
     true_guards(t, integrator->state(), g);
     integrated.arm(g.data());
+    g_start = g;
     steps_without_output = 0;
   };
   restart();
@@ -204,6 +205,39 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
         }
       }
       if (fired >= 0) integrator->interpolate(t_event, y_event.data());
+    }
+    // A guard that crosses zero and comes back within one step changes no sign
+    // between the step's ends, so root finding never sees it: a force that
+    // exceeds FSJ for less than a step leaves the contact stuck (measured: the
+    // chirp on 1e9 Pa oil at 1 kg, FA above FSJ by 0.026 N for 86 us, missed
+    // by CVODE at rtol 1e-8 to 1e-10). So every directed guard is also read at
+    // the step's midpoint; one quiet at both ends but firing there fires at the
+    // first instant it does, located by bisection as an armed guard is.
+    if (fired < 0 && stop != Integrator::Stop::root && problem.root_count() > 0) {
+      const std::vector<int>& directions = problem.guard_directions();
+      true_guards(t_step, integrator->state(), g_end);
+      const double mid = 0.5 * (t_previous + t_step);
+      integrator->interpolate(mid, y_probe.data());
+      true_guards(mid, y_probe.data(), g_mid);
+      for (std::size_t k = 0; k < g_mid.size(); ++k) {
+        const int d = directions[k];
+        if (d == 0 || integrated.armed(k) || sgn(g_mid[k]) != d || sgn(g_start[k]) == d || sgn(g_end[k]) == d) continue;
+        double quiet = t_previous, firing = mid;
+        for (int i = 0; i < 200; ++i) {
+          const double probe = 0.5 * (quiet + firing);
+          if (!(probe > quiet && probe < firing)) break;
+          integrator->interpolate(probe, y_probe.data());
+          true_guards(probe, y_probe.data(), g_probe);
+          (sgn(g_probe[k]) == d ? firing : quiet) = probe;
+        }
+        if (fired < 0 || firing < t_event ||
+            (firing == t_event && problem.guard_priority(k) > problem.guard_priority(static_cast<std::size_t>(fired)))) {
+          fired = static_cast<long>(k);
+          t_event = firing;
+        }
+      }
+      if (fired >= 0) integrator->interpolate(t_event, y_event.data());
+      g_start = g_end;
     }
     if (fired < 0 && stop == Integrator::Stop::root) {
       const std::vector<std::size_t> found = integrator->roots_found();
