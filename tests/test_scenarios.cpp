@@ -306,3 +306,34 @@ TEST(Scenarios, LostMotionIsMeasuredFromTheCommandsReversalToTheBreakAwayTheOthe
 
 }  // namespace
 }  // namespace frictionlab
+
+namespace frictionlab {
+namespace {
+
+// On the chirp with 1e9 Pa oil at 1 kg, the stuck jack's active force rises
+// above FSJ by 0.026 N for 86 us near t = 1.545 s and falls back: shorter than
+// CVODE's steps, so root finding at the steps' ends alone saw no sign change
+// and the jack stayed stuck (a 0.11 mm error for the rest of the run).
+TEST(GrazingBreakAway, AForceAboveTheStaticFrictionForLessThanAStepStillBreaksTheContactAway) {
+  ActuatorParameters p = scenario_parameters("chirp");
+  p.bulk_modulus_Pa = 1e9;  // (t_end_s stays: it sets the chirp's sweep rate)
+  const Actuator actuator(p, JackModel::second_order);
+  const auto reference = run(*make_strategy("event-cvode", tolerances(1e-12)), actuator, 1e-4);
+  const ModeEvent* grazing = first_entry(reference.trajectory.events, FrictionMode::slip_forward, 1.544);
+  ASSERT_NE(grazing, nullptr);
+  ASSERT_LT(grazing->t_s, 1.5455);
+  for (double rtol : {1e-8, 1e-9, 1e-10}) {
+    for (const char* method : {"event-cvode", "event-ida"}) {
+      const auto r = run(*make_strategy(method, tolerances(rtol)), actuator, 1e-4);
+      const ModeEvent* found = first_entry(r.trajectory.events, FrictionMode::slip_forward, 1.544);
+      ASSERT_NE(found, nullptr) << method << " rtol " << rtol;
+      EXPECT_NEAR(found->t_s, grazing->t_s, 1e-5) << method << " rtol " << rtol;
+      EXPECT_EQ(r.trajectory.events.size(), reference.trajectory.events.size()) << method << " rtol " << rtol;
+      EXPECT_LT(testing::max_position_difference(actuator, r.trajectory, reference.trajectory), 1e-6)
+          << method << " rtol " << rtol;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace frictionlab
