@@ -66,14 +66,14 @@ find_package(Threads REQUIRED)
 target_link_libraries(frictionlab PUBLIC Threads::Threads)
 target_include_directories(frictionlab
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/solvers)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/solvers ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Position-independent, so that the Python module (a shared object) can link it.
 set_target_properties(frictionlab PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(frictionlab::frictionlab ALIAS frictionlab)
 target_compile_options(frictionlab PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(frictionlab
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus
+  PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
           SUNDIALS::cvode SUNDIALS::ida SUNDIALS::arkode SUNDIALS::nvecserial
           SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 
@@ -85,7 +85,8 @@ target_compile_definitions(frictionlab_cli PRIVATE
   FRICTIONLAB_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_DATADIR}/frictionlab/plot_figure3.py")
 set_target_properties(frictionlab_cli PROPERTIES OUTPUT_NAME frictionlab)
 target_compile_options(frictionlab_cli PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(frictionlab_cli PRIVATE frictionlab CLI11::CLI11)
+target_link_libraries(frictionlab_cli PRIVATE frictionlab CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(frictionlab_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # cmake --install: the library, its public headers, the program, the plot
 # script and a CMake package (find_package(frictionlab) -> frictionlab::frictionlab).
@@ -117,7 +118,8 @@ if(FRICTIONLAB_BUILD_PYTHON AND NOT FRICTIONLAB_SANITIZE)
     pybind11_add_module(frictionlab_python src/python/module.cpp)
     set_target_properties(frictionlab_python PROPERTIES OUTPUT_NAME _frictionlab
       LIBRARY_OUTPUT_DIRECTORY ${frictionlab_python_dir})
-    target_link_libraries(frictionlab_python PRIVATE frictionlab)
+    target_link_libraries(frictionlab_python PRIVATE frictionlab nlohmann_json::nlohmann_json)
+    target_include_directories(frictionlab_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
     configure_file(python/frictionlab/__init__.py ${frictionlab_python_dir}/__init__.py COPYONLY)
     # Where Debian's python3 finds it under the prefix.
     set(frictionlab_python_install lib/python3/dist-packages/frictionlab)

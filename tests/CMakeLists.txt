@@ -23,7 +23,7 @@ add_executable(frictionlab_tests
 # The integrator-layer tests reach the private seams (src/strategies, src/solvers).
 target_include_directories(frictionlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/src/strategies ${PROJECT_SOURCE_DIR}/src/solvers)
-target_link_libraries(frictionlab_tests PRIVATE frictionlab GTest::gtest_main)
+target_link_libraries(frictionlab_tests PRIVATE frictionlab GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(frictionlab_tests PRIVATE
   FRICTIONLAB_CLI="$<TARGET_FILE:frictionlab_cli>"
   FRICTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -34,16 +34,20 @@ gtest_discover_tests(frictionlab_tests DISCOVERY_TIMEOUT 60)
 # scenarios compute through the Python module (below); work_precision reads a
 # sweep the program writes, as a study's would.
 set(notebook_data ${CMAKE_BINARY_DIR}/notebook-data)
+# A notebook executed headless with the given environment (VAR=value ...).
+function(add_notebook_test name notebook)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -E env ${ARGN}
+            /usr/bin/jupyter nbconvert --to notebook --execute
+            --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed ${PROJECT_SOURCE_DIR}/notebooks/${notebook})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
 add_test(NAME notebook_data_sweep
   COMMAND frictionlab_cli sweep --scenarios figure3-step --masses 0.01,1,1000 --bulk-moduli 1e9,inf --steps 1e-5,1e-6
           --rtols 1e-6,1e-9 --repeats 1 --jobs 2 --out ${notebook_data}/sweep/sweep.csv)
 set_tests_properties(notebook_data_sweep PROPERTIES FIXTURES_SETUP sweep_data)
-add_test(NAME notebook_work_precision
-  COMMAND ${CMAKE_COMMAND} -E env SWEEP_CSV=${notebook_data}/sweep/sweep.csv
-          /usr/bin/jupyter nbconvert --to notebook --execute
-          --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
-          ${PROJECT_SOURCE_DIR}/notebooks/work_precision.ipynb)
-set_tests_properties(notebook_work_precision PROPERTIES FIXTURES_REQUIRED sweep_data TIMEOUT 300)
+add_notebook_test(notebook_work_precision work_precision.ipynb SWEEP_CSV=${notebook_data}/sweep/sweep.csv)
+set_tests_properties(notebook_work_precision PROPERTIES FIXTURES_REQUIRED sweep_data)
 
 # cmake --install and a consumer project built with find_package(frictionlab).
 # (Not in a sanitized build: the consumer would need the sanitizer runtime too.)
@@ -61,16 +65,6 @@ if(FRICTIONLAB_PYTHON_PATH)
             /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300)
   # The figure3 and scenarios notebooks run their simulations through the module.
-  add_test(NAME notebook_figure3
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH}
-            /usr/bin/jupyter nbconvert --to notebook --execute
-            --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
-            ${PROJECT_SOURCE_DIR}/notebooks/figure3.ipynb)
-  set_tests_properties(notebook_figure3 PROPERTIES TIMEOUT 300)
-  add_test(NAME notebook_scenarios
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${FRICTIONLAB_PYTHON_PATH}
-            /usr/bin/jupyter nbconvert --to notebook --execute
-            --output-dir ${CMAKE_BINARY_DIR}/notebooks-executed
-            ${PROJECT_SOURCE_DIR}/notebooks/scenarios.ipynb)
-  set_tests_properties(notebook_scenarios PROPERTIES TIMEOUT 300)
+  add_notebook_test(notebook_figure3 figure3.ipynb PYTHONPATH=${FRICTIONLAB_PYTHON_PATH})
+  add_notebook_test(notebook_scenarios scenarios.ipynb PYTHONPATH=${FRICTIONLAB_PYTHON_PATH})
 endif()

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "frictionlab/run.hpp"
 
 namespace frictionlab {
@@ -48,7 +46,6 @@ std::size_t figure3_curve_count(const Figure3Spec& spec);
 void write_figure3_csv(std::ostream& out, const std::vector<Figure3Curve>& curves);
 // Long CSV of every curve's speed and mode: curve, t_s, x_m, v_m_per_s, mode.
 void write_figure3_traces_csv(std::ostream& out, const std::vector<Figure3Curve>& curves);
-nlohmann::json figure3_json(const Figure3Spec& spec, const std::vector<Figure3Curve>& curves);
 
 // Static positioning error e = command - x at rest, from the loop gain (see
 // docs/figure3.md). At rest the spool sits at Ksv Kp e (proportional control, no

@@ -1,12 +1,10 @@
 // One simulation run as the command line and the harness describe it: which
-// system, with which parameters, under which strategy; and its JSON summary.
+// system, with which parameters, under which strategy.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
@@ -47,16 +45,8 @@ RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Stra
 // accuracy labels.
 std::string number_text(double x);
 
-// The parameters of the spec's system, by name (numbers as numbers).
-nlohmann::json parameters_json(const RunSpec& spec);
-
-// The settings that set the method's accuracy ({"step_s"} or {"rtol", "atol"})
-// and its own parameters.
-nlohmann::json accuracy_json(const RunSpec& spec);
-
 // Stick-slip transitions and lost motion at the command's reversals (actuator).
 TrackingMetrics tracking_of(const RunSpec& spec, const std::vector<ModeEvent>& events);
 
-nlohmann::json summary_json(const RunSpec& spec, const FrictionSystem& system, const RunOutcome& outcome);
 
 }  // namespace frictionlab

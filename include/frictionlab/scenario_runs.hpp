@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "frictionlab/run.hpp"
 #include "frictionlab/scenarios.hpp"
 
@@ -40,7 +38,5 @@ std::vector<ScenarioRun> run_scenarios(const ScenarioRunsSpec& spec,
 
 // Long CSV: scenario, method, t_s, command_m, load_N, x_m, v_m_per_s, mode, friction_N.
 void write_scenarios_csv(std::ostream& out, const std::vector<ScenarioRun>& runs);
-// Per run: its status, summary (statistics, events, tracking) and the scenario's settings.
-nlohmann::json scenarios_json(const ScenarioRunsSpec& spec, const std::vector<ScenarioRun>& runs);
 
 }  // namespace frictionlab

@@ -3,13 +3,12 @@
 // accuracy ladder, each run measured against a trusted event-driven reference.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "frictionlab/run.hpp"
 #include "frictionlab/scenarios.hpp"
@@ -115,9 +114,6 @@ struct SweepResult {
 SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done);
 
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows);
-nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result);
-// Versions, CPU and build type of this build, for the record.
-nlohmann::json environment_json();
 
 // Metrics of a run against a reference on the same output grid.
 struct Metrics {

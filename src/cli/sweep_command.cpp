@@ -15,6 +15,7 @@
 #include "frictionlab/progress.hpp"
 #include "frictionlab/run.hpp"
 #include "frictionlab/sweep.hpp"
+#include "io/summaries.hpp"
 
 namespace frictionlab::cli {
 namespace {

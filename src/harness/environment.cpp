@@ -7,6 +7,7 @@
 
 #include "frictionlab/sweep.hpp"
 #include "frictionlab/version.hpp"
+#include "io/summaries.hpp"
 
 namespace frictionlab {
 

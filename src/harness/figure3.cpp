@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "frictionlab/parameter_table.hpp"
+#include "io/summaries.hpp"
 
 namespace frictionlab {
 namespace {

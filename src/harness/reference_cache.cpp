@@ -10,6 +10,7 @@
 #include "frictionlab/io.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
+#include "io/summaries.hpp"
 
 namespace frictionlab {
 namespace {

@@ -2,6 +2,7 @@
 
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/sweep.hpp"  // environment_json
+#include "io/summaries.hpp"
 
 namespace frictionlab {
 

@@ -13,6 +13,7 @@
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "reference_cache.hpp"
+#include "io/summaries.hpp"
 
 namespace frictionlab {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "frictionlab/io.hpp"
 #include "frictionlab/parameter_table.hpp"
+#include "io/summaries.hpp"
 
 namespace frictionlab {
 

@@ -13,6 +13,7 @@
 #include "frictionlab/scenarios.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
+#include "io/summaries.hpp"
 
 namespace py = pybind11;
 using namespace frictionlab;

@@ -180,8 +180,25 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     // zero in its firing direction, or a root the integrator located.
     long fired = -1;
     double t_event = t_step;
+    const std::vector<int>& directions = problem.guard_directions();
+    // Guard k, quiet at `quiet` and firing at `firing` within this step, fires
+    // at the first instant it shows its firing sign (bisection on the
+    // interpolant); the earliest such guard wins, ties by priority.
+    auto fire_first_crossing = [&](std::size_t k, double quiet, double firing) {
+      for (int i = 0; i < 200; ++i) {
+        const double probe = 0.5 * (quiet + firing);
+        if (!(probe > quiet && probe < firing)) break;
+        integrator->interpolate(probe, y_probe.data());
+        true_guards(probe, y_probe.data(), g_probe);
+        (sgn(g_probe[k]) == directions[k] ? firing : quiet) = probe;
+      }
+      if (fired < 0 || firing < t_event ||
+          (firing == t_event && problem.guard_priority(k) > problem.guard_priority(static_cast<std::size_t>(fired)))) {
+        fired = static_cast<long>(k);
+        t_event = firing;
+      }
+    };
     if (integrated.any_armed()) {
-      const std::vector<int>& directions = problem.guard_directions();
       true_guards(t_step, integrator->state(), g);
       for (std::size_t k = 0; k < g.size(); ++k) {
         if (!integrated.armed(k) || g[k] == 0.0) continue;
@@ -189,20 +206,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
           integrated.disarm(k);  // left zero on its quiet side: SUNDIALS watches it from here
           continue;
         }
-        // The first instant it shows its firing sign, by bisection on the interpolant.
-        double quiet = t_previous, firing = t_step;
-        for (int i = 0; i < 200; ++i) {
-          const double mid = 0.5 * (quiet + firing);
-          if (!(mid > quiet && mid < firing)) break;
-          integrator->interpolate(mid, y_probe.data());
-          true_guards(mid, y_probe.data(), g_probe);
-          (sgn(g_probe[k]) == directions[k] ? firing : quiet) = mid;
-        }
-        if (fired < 0 || firing < t_event ||
-            (firing == t_event && problem.guard_priority(k) > problem.guard_priority(static_cast<std::size_t>(fired)))) {
-          fired = static_cast<long>(k);
-          t_event = firing;
-        }
+        fire_first_crossing(k, t_previous, t_step);
       }
       if (fired >= 0) integrator->interpolate(t_event, y_event.data());
     }
@@ -214,7 +218,6 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     // the step's midpoint; one quiet at both ends but firing there fires at the
     // first instant it does, located by bisection as an armed guard is.
     if (fired < 0 && stop != Integrator::Stop::root && problem.root_count() > 0) {
-      const std::vector<int>& directions = problem.guard_directions();
       true_guards(t_step, integrator->state(), g_end);
       const double mid = 0.5 * (t_previous + t_step);
       integrator->interpolate(mid, y_probe.data());
@@ -222,19 +225,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
       for (std::size_t k = 0; k < g_mid.size(); ++k) {
         const int d = directions[k];
         if (d == 0 || integrated.armed(k) || sgn(g_mid[k]) != d || sgn(g_start[k]) == d || sgn(g_end[k]) == d) continue;
-        double quiet = t_previous, firing = mid;
-        for (int i = 0; i < 200; ++i) {
-          const double probe = 0.5 * (quiet + firing);
-          if (!(probe > quiet && probe < firing)) break;
-          integrator->interpolate(probe, y_probe.data());
-          true_guards(probe, y_probe.data(), g_probe);
-          (sgn(g_probe[k]) == d ? firing : quiet) = probe;
-        }
-        if (fired < 0 || firing < t_event ||
-            (firing == t_event && problem.guard_priority(k) > problem.guard_priority(static_cast<std::size_t>(fired)))) {
-          fired = static_cast<long>(k);
-          t_event = firing;
-        }
+        fire_first_crossing(k, t_previous, mid);
       }
       if (fired >= 0) integrator->interpolate(t_event, y_event.data());
       g_start = g_end;
