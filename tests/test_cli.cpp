@@ -109,7 +109,13 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_pair("--method borello-fixed --rtol -1", "--rtol"),
                       std::make_pair("--method event-cvode --step-s 0", "--step-s"),
                       std::make_pair("--system oscillator --model first-order", "--model first-order"),
-                      std::make_pair("--set flow_law=1.5x", "flow_law")));
+                      std::make_pair("--set flow_law=1.5x", "flow_law"),
+                      // Work and output are bounded before the run starts.
+                      std::make_pair("--method event-cvode --dt-out 1e-12", "--max-output-rows"),
+                      std::make_pair("--method event-cvode --dt-out 1e-300", "--max-output-rows"),
+                      std::make_pair("--step-s 1e-10", "--max-work-steps"),
+                      std::make_pair("--max-work-steps 0", "--max-work-steps"),
+                      std::make_pair("--max-output-rows 2.5", "--max-output-rows")));
 
 TEST(Cli, AnUnsortedCommandTableIsRefusedNamingTheFileAndTheRowAndNothingIsWritten) {
   const std::string table = temp("unsorted.csv"), out = temp("run.csv");

@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/figure3.hpp"
+#include "frictionlab/io.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
 #include "frictionlab/scenarios.hpp"
@@ -333,6 +335,30 @@ TEST(GrazingBreakAway, AForceAboveTheStaticFrictionForLessThanAStepStillBreaksTh
           << method << " rtol " << rtol;
     }
   }
+}
+
+}  // namespace
+}  // namespace frictionlab
+
+namespace frictionlab {
+namespace {
+
+TEST(Streaming, AStreamedRunWritesTheSameCsvAsOneHeldInMemoryAndKeepsNoRows) {
+  RunSpec spec;
+  spec.actuator = scenario_parameters("sine-tracking");
+  spec.method = "event-cvode";
+  const auto system = make_system(spec);
+  const auto strategy = make_strategy(spec.method, spec.settings);
+  const RunOutcome held = execute(spec, *system, *strategy);
+  std::ostringstream from_memory, streamed;
+  from_memory.precision(17);
+  streamed.precision(17);
+  write_trajectory_csv(from_memory, held.trajectory);
+  const RunOutcome streaming = execute_streaming(spec, *system, *strategy, &streamed);
+  EXPECT_EQ(streamed.str(), from_memory.str());
+  EXPECT_TRUE(streaming.trajectory.rows.empty());
+  ASSERT_EQ(streaming.trajectory.events.size(), held.trajectory.events.size());
+  EXPECT_EQ(streaming.result.final_state, held.result.final_state);
 }
 
 }  // namespace

@@ -58,6 +58,10 @@ void require_distinct(const std::vector<const AtomicFile*>& files);
 // CSV of a recorded trajectory: t_s, x_m, v_m_per_s, mode, friction_N, then
 // every other state under its own name.
 void write_trajectory_csv(std::ostream& out, const TrajectoryRecorder& trajectory);
+// The same, a header and then one row at a time (for streaming a run to disk).
+void write_trajectory_csv_header(std::ostream& out, const StateLayout& layout);
+void write_trajectory_csv_row(std::ostream& out, const StateLayout& layout, double t_s, const double* state,
+                              double velocity_m_per_s, FrictionMode mode, double friction_N);
 
 // Top-level key/value pairs of a TOML config file (sorted by key). Numbers come
 // as double (NaN and inf as TOML spells them), everything else as text.

@@ -2,6 +2,7 @@
 // system, with which parameters, under which strategy.
 #pragma once
 
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct RunSpec {
   std::string method = "borello-fixed";
   StrategySettings settings;
   double dt_out_s = 1e-4;
+  // A run whose output grid has more rows than this is refused before it
+  // starts (1e7 rows is a CSV of about 1.5 GB).
+  double max_output_rows = 1e7;
   std::string scenario;  // the named scenario the actuator's inputs came from; empty if none
 };
 
@@ -39,7 +43,15 @@ struct RunOutcome {
   double wall_s;
 };
 
+// Every sample in memory (outcome.trajectory): for tests, the sweep, Python.
 RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy);
+// Each sample written to csv as the strategy delivers it (or dropped when csv
+// is null), so memory does not grow with the run; outcome.trajectory keeps the
+// events and the layout only.
+RunOutcome execute_streaming(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy,
+                             std::ostream* csv);
+// Throws InputError when the output grid would exceed spec.max_output_rows.
+void check_output_size(const RunSpec& spec, double t_end_s);
 
 // A number as a label shows it ("1e-05", "0.1"): settings in column names and
 // accuracy labels.

@@ -57,6 +57,9 @@ struct StrategySettings {
   double event_window_s = 1e-3;
   // Event-driven methods: internal steps allowed between two outputs or events.
   long max_steps = 200000;
+  // Fixed-step methods: a run needing more steps than this is refused before
+  // it starts (1e9 steps is about 30 s of the paper's scheme, 5 min of Kikuuwe's).
+  double max_work_steps = 1e9;
   // event-ida: the system's analytic iteration matrix where it has one (false:
   // SUNDIALS' difference quotients throughout).
   bool analytic_jacobian = true;

@@ -32,6 +32,8 @@ void add_simulate_command(CLI::App& root, int& status) {
   c.setting("max_steps", "N", "adaptive methods: internal steps allowed between two outputs or events", "200000");
   c.setting("dt_out", "SECONDS", "output grid spacing (0 = every step); the grid always includes t_end_s", "1e-4");
   c.setting("scenario", "NAME", "actuator inputs from a named scenario (below), applied first");
+  c.setting("max_output_rows", "N", "refuse a run whose output grid has more rows (about 150 bytes each)", "1e7");
+  c.setting("max_work_steps", "N", "fixed-step methods: refuse a run needing more steps", "1e9");
   c.setting("config", "FILE", "TOML file of NAME = VALUE lines, applied before --set");
   auto dq = std::make_shared<bool>(false);
   c.flag("--dq-jacobian", *dq, "event-ida: difference-quotient Jacobian instead of the analytic one");
@@ -56,15 +58,13 @@ void add_simulate_command(CLI::App& root, int& status) {
     if (!stats_path->empty()) json = std::make_unique<AtomicFile>(*stats_path, "--stats");
     if (csv && json) require_distinct({csv.get(), json.get()});
 
-    const RunOutcome outcome = execute(spec, *system, *strategy);
+    // The trajectory goes to the file as it is computed: memory does not grow with the run.
+    const RunOutcome outcome = execute_streaming(spec, *system, *strategy, csv ? &csv->stream() : nullptr);
     for (const auto& warning : outcome.result.warnings) std::cerr << "frictionlab: warning: " << warning << "\n";
 
     const auto summary = summary_json(spec, *system, outcome);
     std::vector<AtomicFile*> outputs;
-    if (csv) {
-      write_trajectory_csv(csv->stream(), outcome.trajectory);
-      outputs.push_back(csv.get());
-    }
+    if (csv) outputs.push_back(csv.get());
     if (json) {
       json->stream() << summary.dump(2) << "\n";
       outputs.push_back(json.get());

@@ -68,7 +68,8 @@ std::vector<std::string> split_list(const std::string& text) {
 bool is_run_setting(const std::string& name) {
   static const std::vector<std::string> names = {"system",    "model",       "method",     "step_s",   "rtol",
                                                  "atol",      "max_events",  "event_window_s", "max_steps",
-                                                 "dq_jacobian", "dt_out",    "scenario",   "config"};
+                                                 "dq_jacobian", "dt_out",    "scenario",   "config",
+                                                 "max_output_rows", "max_work_steps"};
   return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
 }
 
@@ -105,6 +106,10 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
         throw InputError(field + " is out of range; allowed: >= 0 (0 = every step), finite");
     } else if (name == "scenario") {
       spec.scenario = find_scenario(value).name;
+    } else if (name == "max_output_rows") {
+      spec.max_output_rows = static_cast<double>(parse_count(field, value, 1, 1000000000000L));
+    } else if (name == "max_work_steps") {
+      spec.settings.max_work_steps = static_cast<double>(parse_count(field, value, 1, 1000000000000000L));
     } else if (name == "config") {
       config = value;
     } else if (const MethodParameter* own = method_parameter_named(name)) {
@@ -194,7 +199,17 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
   if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
   validate(config.actuator);
   validate(config.oscillator);
-  plan_sweep(config);  // every scenario's parameters with the pins, checked before any work
+  // Every scenario's parameters with the pins, and every case's size, checked before any work.
+  for (const SweepCase& c : plan_sweep(config).cases) {
+    const double t_end = c.spec.system == SystemKind::actuator ? c.spec.actuator.t_end_s : c.spec.oscillator.t_end_s;
+    check_output_size(c.spec, t_end);
+    if (method_info(c.spec.method).family == MethodFamily::fixed_step &&
+        !(std::ceil(t_end / c.spec.settings.step_s - 1e-9) <= c.spec.settings.max_work_steps))
+      throw InputError("--steps: " + number_text(c.spec.settings.step_s) + " needs " +
+                       number_text(std::ceil(t_end / c.spec.settings.step_s)) + " steps over t_end_s = " +
+                       number_text(t_end) + " s (" + (c.spec.scenario.empty() ? "oscillator" : c.spec.scenario) +
+                       "); allowed: at most " + number_text(c.spec.settings.max_work_steps) + " steps per run");
+  }
   check_positive("--masses", config.masses_kg);
   check_positive("--bulk-moduli", config.bulk_moduli_Pa, true);
   // Every method, rung and parameter value is checked by the registry before any work.
@@ -258,6 +273,9 @@ Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptio
   }
   if (!(spec.dt_out_s > 0.0) || !std::isfinite(spec.dt_out_s))
     throw InputError("--dt-out is out of range; allowed: > 0, finite");
+  RunSpec grid;
+  grid.dt_out_s = spec.dt_out_s;
+  check_output_size(grid, spec.parameters.t_end_s);
   make_strategy(spec.method, spec.settings);
   if (!spec.overlay_method.empty()) make_strategy(spec.overlay_method, spec.settings);
   return spec;

@@ -42,9 +42,59 @@ std::unique_ptr<FrictionSystem> make_system(const RunSpec& spec) {
   return std::make_unique<Actuator>(spec.actuator, spec.model);
 }
 
-RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy) {
+void check_output_size(const RunSpec& spec, double t_end_s) {
   if (!(spec.dt_out_s >= 0.0) || !std::isfinite(spec.dt_out_s))
     throw InputError("--dt-out: must be >= 0 (0 = every step) and finite");
+  if (!(spec.max_output_rows >= 1.0))
+    throw InputError("--max-output-rows is out of range; allowed: >= 1");
+  if (spec.dt_out_s == 0.0) return;  // every step: bounded by the step count
+  const double rows = std::floor(t_end_s / spec.dt_out_s) + 2.0;
+  if (!(rows <= spec.max_output_rows)) {
+    std::ostringstream s;
+    s << "--dt-out = " << spec.dt_out_s << " gives " << rows << " output rows over t_end_s = " << t_end_s
+      << " s; allowed: at most --max-output-rows = " << spec.max_output_rows
+      << " (raise it, or choose a coarser --dt-out)";
+    throw InputError(s.str());
+  }
+}
+
+namespace {
+
+// Writes each sample as a CSV row when it comes and keeps only the events.
+class StreamingObserver : public Observer {
+ public:
+  StreamingObserver(std::vector<double> times, std::ostream* csv) : times_(std::move(times)), csv_(csv) {}
+  const std::vector<double>& output_times() const override { return times_; }
+  void begin(const StateLayout& layout) override {
+    kept.layout = layout;
+    if (csv_) write_trajectory_csv_header(*csv_, layout);
+  }
+  void record(const Sample& sample) override {
+    if (csv_) write_trajectory_csv_row(*csv_, kept.layout, sample.t_s, sample.state, sample.velocity_m_per_s,
+                                       sample.mode, sample.friction_N);
+  }
+  void on_event(const ModeEvent& event) override { kept.events.push_back(event); }
+  TrajectoryRecorder kept;  // events and layout
+
+ private:
+  std::vector<double> times_;
+  std::ostream* csv_;
+};
+
+}  // namespace
+
+RunOutcome execute_streaming(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy,
+                             std::ostream* csv) {
+  check_output_size(spec, system.t_end_s());
+  StreamingObserver observer(output_grid(system.t_end_s(), spec.dt_out_s), csv);
+  const auto start = std::chrono::steady_clock::now();
+  RunResult result = strategy.run(system, observer);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {std::move(result), std::move(observer.kept), wall_s};
+}
+
+RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy) {
+  check_output_size(spec, system.t_end_s());
   TrajectoryRecorder trajectory(output_grid(system.t_end_s(), spec.dt_out_s));
   const auto start = std::chrono::steady_clock::now();
   RunResult result = strategy.run(system, trajectory);

@@ -4,22 +4,27 @@
 
 namespace frictionlab {
 
-void write_trajectory_csv(std::ostream& out, const TrajectoryRecorder& trajectory) {
-  const auto& state_names = trajectory.layout.names;
-  const std::size_t position_index = trajectory.layout.position_index;
-  const int velocity_state_index = trajectory.layout.velocity_index;
-  const auto& rows = trajectory.rows;
+void write_trajectory_csv_header(std::ostream& out, const StateLayout& layout) {
   out << "t_s,x_m,v_m_per_s,mode,friction_N";
-  for (std::size_t i = 0; i < state_names.size(); ++i)
-    if (i != position_index && static_cast<int>(i) != velocity_state_index) out << ',' << state_names[i];
+  for (std::size_t i = 0; i < layout.names.size(); ++i)
+    if (i != layout.position_index && static_cast<int>(i) != layout.velocity_index) out << ',' << layout.names[i];
   out << '\n';
-  for (const auto& row : rows) {
-    out << row.t_s << ',' << row.state[position_index] << ',' << row.velocity_m_per_s << ','
-        << to_string(row.mode) << ',' << row.friction_N;
-    for (std::size_t i = 0; i < row.state.size(); ++i)
-      if (i != position_index && static_cast<int>(i) != velocity_state_index) out << ',' << row.state[i];
-    out << '\n';
-  }
+}
+
+void write_trajectory_csv_row(std::ostream& out, const StateLayout& layout, double t_s, const double* state,
+                              double velocity_m_per_s, FrictionMode mode, double friction_N) {
+  out << t_s << ',' << state[layout.position_index] << ',' << velocity_m_per_s << ',' << to_string(mode) << ','
+      << friction_N;
+  for (std::size_t i = 0; i < layout.names.size(); ++i)
+    if (i != layout.position_index && static_cast<int>(i) != layout.velocity_index) out << ',' << state[i];
+  out << '\n';
+}
+
+void write_trajectory_csv(std::ostream& out, const TrajectoryRecorder& trajectory) {
+  write_trajectory_csv_header(out, trajectory.layout);
+  for (const auto& row : trajectory.rows)
+    write_trajectory_csv_row(out, trajectory.layout, row.t_s, row.state.data(), row.velocity_m_per_s, row.mode,
+                             row.friction_N);
 }
 
 }  // namespace frictionlab

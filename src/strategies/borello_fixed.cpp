@@ -81,7 +81,7 @@ class BorelloScheme : public FixedStepScheme {
 }  // namespace
 
 std::unique_ptr<Strategy> make_borello_fixed(const StrategySettings& settings) {
-  return std::make_unique<FixedStepStrategy>("borello-fixed", settings.step_s, false,
+  return std::make_unique<FixedStepStrategy>("borello-fixed", settings, false,
                                              [] { return std::make_unique<BorelloScheme>(); });
 }
 

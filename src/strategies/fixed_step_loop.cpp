@@ -39,7 +39,8 @@ void FixedStepScheme::advance(const FrictionSystem&, Instant, double h, const do
   forward_euler(size_, h, y, dydt, y_next);
 }
 
-RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, double step_s, Observer& observer) {
+RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, double step_s, Observer& observer,
+                         double max_work_steps) {
   StateLayout layout = system.state_layout();
   const std::vector<std::string> owned = scheme.owned_state_names();
   layout.names.insert(layout.names.end(), owned.begin(), owned.end());
@@ -60,10 +61,11 @@ RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, 
   const double t_end = system.t_end_s();
   // Counted in double first: a step count beyond a long is refused, not cast (undefined behaviour).
   const double steps_needed = std::ceil(t_end / h - 1e-9);
-  if (!(steps_needed <= 1e15)) {
+  if (!(steps_needed <= std::min(max_work_steps, 1e15))) {
     std::ostringstream s;
     s << "--step-s = " << h << " needs " << steps_needed << " steps over t_end_s = " << t_end
-      << " s; allowed: at most 1e15 steps";
+      << " s; allowed: at most --max-work-steps = " << max_work_steps
+      << " (raise it to run this, up to 1e15)";
     throw InputError(s.str());
   }
   const long step_count = std::max(1L, static_cast<long>(steps_needed));

@@ -52,29 +52,36 @@ class FixedStepScheme {
     for (std::size_t i = 0; i < size; ++i) y_next[i] = y[i] + h * dydt[i];
   }
   std::size_t size_ = 0;  // the full state vector, set by the loop
-  friend RunResult run_fixed_step(const FrictionSystem&, FixedStepScheme&, double, Observer&);
+  friend RunResult run_fixed_step(const FrictionSystem&, FixedStepScheme&, double, Observer&, double);
 };
 
-RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, double step_s, Observer& observer);
+// A run needing more than max_work_steps steps is refused before it starts.
+RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, double step_s, Observer& observer,
+                         double max_work_steps = 1e15);
 
 // A fixed-step method: a fresh scheme per run on the shared loop.
 class FixedStepStrategy : public Strategy {
  public:
   using SchemeFor = std::function<std::unique_ptr<FixedStepScheme>()>;
   // needs_speed_state: the scheme cannot run the first-order (degraded) jack.
-  FixedStepStrategy(std::string name, double step_s, bool needs_speed_state, SchemeFor make)
-      : name_(std::move(name)), step_s_(step_s), needs_speed_state_(needs_speed_state), make_(std::move(make)) {}
+  FixedStepStrategy(std::string name, const StrategySettings& settings, bool needs_speed_state, SchemeFor make)
+      : name_(std::move(name)),
+        step_s_(settings.step_s),
+        max_work_steps_(settings.max_work_steps),
+        needs_speed_state_(needs_speed_state),
+        make_(std::move(make)) {}
   std::string name() const override { return name_; }
   RunResult run(const FrictionSystem& system, Observer& observer) const override {
     if (needs_speed_state_) require_speed_state(system, name_);
     else require_inertia(system, name_);
     const std::unique_ptr<FixedStepScheme> scheme = make_();
-    return run_fixed_step(system, *scheme, step_s_, observer);
+    return run_fixed_step(system, *scheme, step_s_, observer, max_work_steps_);
   }
 
  private:
   std::string name_;
   double step_s_;
+  double max_work_steps_;
   bool needs_speed_state_;
   SchemeFor make_;
 };

@@ -44,7 +44,7 @@ class KarnoppScheme : public FixedStepScheme {
 
 std::unique_ptr<Strategy> make_karnopp_fixed(const StrategySettings& settings) {
   const double band = settings.method_parameter("karnopp_band_m_per_s");
-  return std::make_unique<FixedStepStrategy>("karnopp-fixed", settings.step_s, true,
+  return std::make_unique<FixedStepStrategy>("karnopp-fixed", settings, true,
                                              [band] { return std::make_unique<KarnoppScheme>(band); });
 }
 

@@ -108,7 +108,7 @@ class KikuuweScheme : public FixedStepScheme {
 }  // namespace
 
 std::unique_ptr<Strategy> make_kikuuwe_fixed(const StrategySettings& settings) {
-  return std::make_unique<FixedStepStrategy>("kikuuwe-fixed", settings.step_s, true,
+  return std::make_unique<FixedStepStrategy>("kikuuwe-fixed", settings, true,
                                              [] { return std::make_unique<KikuuweScheme>(); });
 }
 

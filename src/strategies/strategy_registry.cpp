@@ -157,6 +157,8 @@ void validate_family_settings(const MethodInfo&, const StrategySettings& s) {
   if (!(s.atol > 0.0) || !std::isfinite(s.atol)) throw InputError("--atol is out of range; allowed: > 0, finite");
   if (s.max_events < 1) throw InputError("--max-events is out of range; allowed: >= 1");
   if (s.max_steps < 1) throw InputError("--max-steps is out of range; allowed: >= 1");
+  if (!(s.max_work_steps >= 1.0 && s.max_work_steps <= 1e15))
+    throw InputError("--max-work-steps is out of range; allowed: 1 to 1e15");
   if (!(s.event_window_s > 0.0) || !std::isfinite(s.event_window_s))
     throw InputError("--event-window-s is out of range; allowed: > 0, finite");
 }
