@@ -376,3 +376,44 @@ TEST(Cli, AMisspeltOptionGetsTheNearestKnownOneAndHelpShowsTheDefaults) {
   EXPECT_EQ(frictionlab("").exit_code, 2);
   EXPECT_EQ(frictionlab("frobnicate").exit_code, 2);
 }
+
+TEST(Cli, ASettingTheMethodDoesNotReadIsWarnedAboutNeverDropped) {
+  Outcome o = frictionlab("simulate --method borello-fixed --rtol 1e-6 --set t_end_s=0.01");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.stderr_text.find("warning: --rtol = 1e-6 has no effect: borello-fixed is a fixed-step method"),
+            std::string::npos) << o.stderr_text;
+  o = frictionlab("simulate --method event-cvode --step-s 1e-6 --set t_end_s=0.01");
+  EXPECT_NE(o.stderr_text.find("--step-s = 1e-6 has no effect"), std::string::npos) << o.stderr_text;
+  o = frictionlab("simulate --method event-cvode --set t_end_s=0.01");
+  EXPECT_EQ(o.stderr_text.find("warning"), std::string::npos) << o.stderr_text;
+}
+
+TEST(Cli, SweepInputIsCheckedBeforeAnyWorkAndBlamesTheRightSystem) {
+  const std::string dir = temp("sweep_checks");
+  std::filesystem::create_directories(dir);
+  const std::string config = dir + "/c.toml";
+  for (const auto& [content, says] : {std::pair{"dt_out_s = -1\n", "dt_out_s = -1 is out of range"},
+                                      std::pair{"reference_rtol = 5\n", "reference_rtol = 5 is out of range"},
+                                      std::pair{"masses = []\n", "masses: at least one mass"}}) {
+    std::ofstream(config) << content;
+    const Outcome o = frictionlab("sweep --config " + config + " --out " + dir + "/s.csv");
+    EXPECT_EQ(o.exit_code, 2) << content;
+    EXPECT_NE(o.stderr_text.find(says), std::string::npos) << o.stderr_text;
+  }
+  Outcome o = frictionlab("sweep --config " + dir + " --out " + dir + "/s.csv");
+  EXPECT_NE(o.stderr_text.find("is a directory"), std::string::npos) << o.stderr_text;
+  o = frictionlab("simulate --config " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("is a directory"), std::string::npos) << o.stderr_text;
+  o = frictionlab("sweep --cache /dev/null/c --out " + dir + "/s.csv");
+  EXPECT_NE(o.stderr_text.find("--cache"), std::string::npos) << o.stderr_text;
+  o = frictionlab("sweep --set foo=1 --out " + dir + "/s.csv");
+  EXPECT_NE(o.stderr_text.find("known (actuator and oscillator)"), std::string::npos) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("belt_velocity_m_per_s"), std::string::npos) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("jack_mass_kg"), std::string::npos) << o.stderr_text;
+  // The oscillator's own friction pair is the one at fault, not the actuator's.
+  o = frictionlab("sweep --systems oscillator --set static_friction_N=10 --out " + dir + "/s.csv");
+  EXPECT_NE(o.stderr_text.find("dynamic_friction_N = 40 exceeds static_friction_N = 10"), std::string::npos)
+      << o.stderr_text;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/s.csv"));
+}

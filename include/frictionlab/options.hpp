@@ -29,6 +29,10 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
 
 // Whether name is one of the settings above (a method's own parameter included).
 bool is_run_setting(const std::string& name);
+// The settings given that the chosen method does not read (--rtol to a
+// fixed-step method, --step-s to an adaptive one, --dq-jacobian to any but
+// event-ida), one warning each: never silently dropped.
+std::vector<std::string> unused_settings(const RunOptions& settings, const std::string& method);
 
 // figure3: config, masses (a comma list), method, rtol, atol, overlay, step_s
 // (a comma list: the overlay's steps or tolerances), dt_out; parameters of the

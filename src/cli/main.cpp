@@ -2,6 +2,7 @@
 // file; bad input is one line naming the field and exit status 2, a failure
 // exit status 1.
 #include <iostream>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +47,10 @@ int main(int argc, char** argv) {
   } catch (const frictionlab::InputError& error) {
     std::cerr << "frictionlab: error: " << error.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "frictionlab: failure: out of memory (a smaller --dt-out grid, fewer cases or --out to stream "
+                 "the trajectory need less)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "frictionlab: failure: " << error.what() << "\n";
     return 1;

@@ -57,6 +57,9 @@ void add_simulate_command(CLI::App& root, int& status) {
     if (!out_path->empty()) csv = std::make_unique<AtomicFile>(*out_path, "--out");
     if (!stats_path->empty()) json = std::make_unique<AtomicFile>(*stats_path, "--stats");
     if (csv && json) require_distinct({csv.get(), json.get()});
+    // Warned once everything is known to be valid, so bad input stays one line.
+    for (const auto& warning : unused_settings(settings, spec.method))
+      std::cerr << "frictionlab: warning: " << warning << "\n";
 
     // The trajectory goes to the file as it is computed: memory does not grow with the run.
     const RunOutcome outcome = execute_streaming(spec, *system, *strategy, csv ? &csv->stream() : nullptr);

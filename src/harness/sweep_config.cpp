@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include <toml++/toml.h>
 
@@ -72,6 +73,8 @@ std::string method_parameter_names() {
 }  // namespace
 
 void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("--config '" + path + "': is a directory, not a TOML file");
   toml::table table;
   try {
     table = toml::parse_file(path);

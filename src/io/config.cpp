@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -8,6 +9,8 @@
 namespace frictionlab {
 
 std::vector<std::pair<std::string, ConfigValue>> read_config(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("--config '" + path + "': is a directory, not a TOML file");
   toml::table table;
   try {
     table = toml::parse_file(path);

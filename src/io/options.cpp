@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
@@ -71,6 +72,23 @@ bool is_run_setting(const std::string& name) {
                                                  "dq_jacobian", "dt_out",    "scenario",   "config",
                                                  "max_output_rows", "max_work_steps"};
   return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
+}
+
+std::vector<std::string> unused_settings(const RunOptions& settings, const std::string& method) {
+  const MethodInfo& m = method_info(method);
+  const bool fixed = m.family == MethodFamily::fixed_step;
+  std::vector<std::string> warnings;
+  for (const auto& [name, value] : settings) {
+    const bool adaptive_only = name == "rtol" || name == "atol" || name == "max_events" || name == "event_window_s" ||
+                               name == "max_steps";
+    const bool fixed_only = name == "step_s" || name == "max_work_steps";
+    if ((fixed && adaptive_only) || (!fixed && fixed_only))
+      warnings.push_back(option_name(name) + " = " + value + " has no effect: " + method + " is " +
+                         (fixed ? "a fixed-step method" : "an adaptive method"));
+    else if (name == "dq_jacobian" && method != "event-ida")
+      warnings.push_back("--dq-jacobian has no effect: only event-ida uses an iteration matrix of its own");
+  }
+  return warnings;
 }
 
 RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& parameters) {
@@ -182,23 +200,52 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       throw InputError("sweep: unknown option '" + option + "'; see 'frictionlab sweep --help'");
     }
   }
+  auto has_system = [&](SystemKind k) { return std::find(config.systems.begin(), config.systems.end(), k) != config.systems.end(); };
+  auto names_of = [](const std::vector<ParameterInfo>& infos) {
+    std::vector<std::string> names;
+    for (const auto& info : infos) names.push_back(info.name);
+    return names;
+  };
+  const std::vector<std::string> actuator_names = names_of(describe(config.actuator));
+  const std::vector<std::string> oscillator_names = names_of(describe(config.oscillator));
   for (const auto& [name, value] : parameters) {
-    // A name of either system's parameters pins it there.
-    bool known = false;
-    for (const auto& info : describe(config.actuator))
-      if (info.name == name) known = true;
-    if (known) {
+    // A name pins it in every system that has it (both have the friction levels).
+    const bool actuator = std::find(actuator_names.begin(), actuator_names.end(), name) != actuator_names.end();
+    const bool oscillator = std::find(oscillator_names.begin(), oscillator_names.end(), name) != oscillator_names.end();
+    if (!actuator && !oscillator) {
+      std::string known;
+      for (const auto& n : actuator_names) known += (known.empty() ? "" : ", ") + n;
+      for (const auto& n : oscillator_names)
+        if (std::find(actuator_names.begin(), actuator_names.end(), n) == actuator_names.end()) known += ", " + n;
+      throw InputError("--set: unknown parameter '" + name + "'; known (actuator and oscillator): " + known);
+    }
+    if (actuator) {
       set_parameter(config.actuator, name, value);
       config.actuator_settings.emplace_back(name, value);
-    } else
-      set_parameter(config.oscillator, name, value);
+    }
+    if (oscillator) set_parameter(config.oscillator, name, value);
   }
   if (config.methods.empty()) throw InputError("--methods: at least one method is required");
   if (config.systems.empty()) throw InputError("--systems: at least one system is required");
   if (config.models.empty()) throw InputError("--models: at least one model is required");
   if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
-  validate(config.actuator);
-  validate(config.oscillator);
+  // Only the systems the sweep runs are held to their ranges.
+  if (has_system(SystemKind::actuator)) validate(config.actuator);
+  if (has_system(SystemKind::oscillator)) validate(config.oscillator);
+  if (!(config.dt_out_s > 0.0) || !std::isfinite(config.dt_out_s))
+    throw InputError("dt_out_s = " + number_text(config.dt_out_s) + " is out of range; allowed: > 0, finite");
+  if (!(config.reference_rtol > 0.0 && config.reference_rtol <= 1e-6))
+    throw InputError("reference_rtol = " + number_text(config.reference_rtol) +
+                     " is out of range; allowed: > 0 and <= 1e-6 (a reference must be tighter than the cases)");
+  if (config.masses_kg.empty()) throw InputError("masses: at least one mass is required");
+  if (!config.cache_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(config.cache_dir, ec);
+    if (ec || !std::filesystem::is_directory(config.cache_dir, ec))
+      throw InputError("--cache: '" + config.cache_dir + "' is not a folder that can be made (" +
+                       (ec ? ec.message() : std::string("not a directory")) + ")");
+  }
+  if (config.bulk_moduli_Pa.empty()) throw InputError("bulk_moduli: at least one value is required");
   // Every scenario's parameters with the pins, and every case's size, checked before any work.
   for (const SweepCase& c : plan_sweep(config).cases) {
     const double t_end = c.spec.system == SystemKind::actuator ? c.spec.actuator.t_end_s : c.spec.oscillator.t_end_s;
