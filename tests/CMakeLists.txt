@@ -19,6 +19,7 @@ add_executable(frictionlab_tests
   test_kikuuwe_fixed.cpp
   test_switch_cvode.cpp
   test_scenarios.cpp
+  test_properties.cpp
 )
 # The integrator-layer tests reach the private seams (src/strategies, src/solvers).
 target_include_directories(frictionlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
