@@ -138,3 +138,14 @@ endif()
 if(FRICTIONLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# A libFuzzer target over a run's options, parameters and config files (clang
+# only): configure a separate build with CXX=clang++ -DFRICTIONLAB_FUZZ=ON.
+option(FRICTIONLAB_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+if(FRICTIONLAB_FUZZ)
+  target_compile_options(frictionlab PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  add_executable(fuzz_run_options fuzz/fuzz_run_options.cpp)
+  target_compile_options(fuzz_run_options PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_run_options PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_run_options PRIVATE frictionlab)
+endif()

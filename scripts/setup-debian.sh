@@ -9,6 +9,7 @@ packages=(
   python3 python3-numpy python3-matplotlib python3-pandas
   jupyter-nbconvert python3-ipykernel
   pybind11-dev python3-pybind11 python3-dev python3-pytest
+  clang libclang-rt-dev
 )
 missing=()
 for p in "${packages[@]}"; do
