@@ -119,3 +119,48 @@ TEST(Properties, RandomValidActuatorsGiveFiniteBoundedRunsWhoseModesAgreeWithThe
 
 }  // namespace
 }  // namespace frictionlab
+
+namespace frictionlab {
+namespace {
+
+// Multiplying M v' = FA - FF by v and integrating: the kinetic energy the jack
+// gains is the work of the active force (hydraulic force less load and viscous
+// losses) less the work of friction. Checked along the whole run by trapezoidal
+// quadrature of the recorded samples (1e-5 s apart), to 1e-6 of the active
+// force's total work (measured: 1e-8 to 2e-8 of it at 1, 10 and 1000 kg).
+TEST(Properties, TheEnergyBalanceClosesAlongTheRun) {
+  for (double mass : {1.0, 10.0, 1000.0}) {
+    ActuatorParameters p;
+    p.jack_mass_kg = mass;
+    const Actuator actuator(p, JackModel::second_order);
+    for (const char* method : {"event-cvode", "event-ida"}) {
+      const auto r = run(*make_strategy(method, tolerances(1e-10)), actuator, 1e-5);
+      const auto& rows = r.trajectory.rows;
+      auto power = [&](const TrajectoryRecorder::Row& row, double& active_power) {
+        const double v = row.velocity_m_per_s;
+        active_power = actuator.active_force_N({row.t_s, 1}, row.state.data()) * v;
+        return active_power - row.friction_N * v;
+      };
+      double work = 0.0, active_work = 0.0, worst = 0.0;
+      double pa_previous = 0.0, p_previous = power(rows.front(), pa_previous);
+      const double ke0 = 0.5 * mass * rows.front().velocity_m_per_s * rows.front().velocity_m_per_s;
+      for (std::size_t k = 1; k < rows.size(); ++k) {
+        double pa = 0.0;
+        const double pk = power(rows[k], pa);
+        const double dt = rows[k].t_s - rows[k - 1].t_s;
+        work += 0.5 * (pk + p_previous) * dt;
+        active_work += 0.5 * (std::abs(pa) + std::abs(pa_previous)) * dt;
+        p_previous = pk;
+        pa_previous = pa;
+        const double ke = 0.5 * mass * rows[k].velocity_m_per_s * rows[k].velocity_m_per_s;
+        worst = std::max(worst, std::abs(ke - ke0 - work));
+      }
+      ASSERT_GT(active_work, 1.0) << method;  // a run with real work in it (J)
+      EXPECT_LT(worst, 1e-6 * active_work) << method << " at " << mass << " kg: imbalance " << worst << " J of "
+                                           << active_work << " J";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace frictionlab
