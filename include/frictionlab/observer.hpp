@@ -32,6 +32,8 @@ struct StateLayout {
   std::vector<std::string> names;
   std::size_t position_index = 0;
   int velocity_index = -1;  // -1: the speed is not a state (first order)
+  // The states written after t, x, v, mode and friction in a trajectory's columns.
+  bool is_other_state(std::size_t i) const { return i != position_index && static_cast<int>(i) != velocity_index; }
 };
 
 class Observer {

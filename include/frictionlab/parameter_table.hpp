@@ -25,6 +25,9 @@ void set_parameter(OscillatorParameters& p, const std::string& name, const std::
 void set_parameter(ActuatorParameters& p, const std::string& name, double value);
 void set_parameter(OscillatorParameters& p, const std::string& name, double value);
 
+// A parameter's value in messages and listings (10 significant digits).
+std::string format_value(double v);
+
 // Parses "NAME=VALUE" as given to --set.
 std::pair<std::string, std::string> split_assignment(const std::string& assignment);
 

@@ -134,6 +134,10 @@ std::unique_ptr<Strategy> make_strategy(const std::string& method, const Strateg
 // For strategies that integrate the speed as a state: refuses a massless
 // second-order jack, naming the methods that accept it.
 void require_inertia(const FrictionSystem& system, const std::string& method);
+// The steps a fixed-step run over t_end_s takes at step_s (counted in double:
+// a count beyond a long is refused, never cast); throws InputError when it
+// exceeds max_work_steps (or 1e15).
+double fixed_step_count(double t_end_s, double step_s, double max_work_steps);
 // For methods whose friction law needs the speed as a state: refuses the
 // first-order (degraded) jack, naming the methods that run it. Implies require_inertia.
 void require_speed_state(const FrictionSystem& system, const std::string& method);

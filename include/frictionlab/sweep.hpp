@@ -42,6 +42,7 @@ struct SweepConfig {
   double dt_out_s = 1e-4;
   double reference_rtol = 1e-12;    // the reference: event-cvode at this rtol (= atol fraction)
   int repeats = 3;                  // wall_s is the median of this many runs
+  double max_work_steps = StrategySettings{}.max_work_steps;  // per fixed-step case
   int jobs = 1;
   std::string cache_dir;            // reference cache on disk; empty: in memory only
 };

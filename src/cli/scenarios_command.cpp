@@ -14,9 +14,7 @@ namespace frictionlab::cli {
 namespace {
 
 int run_scenarios_command(const ScenarioRunsSpec& spec, const std::string& out_dir) {
-
-  const std::size_t total = plan_scenario_runs(spec).size();  // every run validated before any work
-
+  const std::size_t total = spec.scenarios.size() * spec.methods.size();
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError("--out: cannot create '" + out_dir + "': " + ec.message());

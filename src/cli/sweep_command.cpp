@@ -74,6 +74,7 @@ void add_sweep_command(CLI::App& root, int& status) {
   c.setting("repeats", "N", "wall time is the median of N runs", "3");
   c.setting("jobs", "N", "parallel cases", "the machine's cores");
   c.setting("cache", "DIR", "reference cache folder (default: none, in memory)");
+  c.setting("max_work_steps", "N", "refuse a fixed-step rung needing more steps on any case", "1e9");
   c.parameter_assignments("pin a parameter of either system (repeatable)");
   auto out_path = std::make_shared<std::string>("results/sweep.csv");
   c.text("--out", *out_path, "FILE.csv", "FILE.json is written beside it")->default_str("results/sweep.csv");

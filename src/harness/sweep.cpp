@@ -149,6 +149,7 @@ SweepPlan plan_sweep(const SweepConfig& config) {
                 s.oscillator = config.oscillator;
                 s.dt_out_s = config.dt_out_s;
                 s.settings.method_parameters = parameters;
+                s.settings.max_work_steps = config.max_work_steps;
                 if (method.accuracy.name == "step_s") {
                   s.settings.step_s = setting;
                 } else {

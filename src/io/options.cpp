@@ -150,13 +150,10 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
   return spec;
 }
 
-}  // namespace frictionlab
-
-namespace frictionlab {
-
 bool is_sweep_setting(const std::string& name) {
   static const std::vector<std::string> names = {"config", "systems", "scenarios", "models", "methods", "masses",
-                                                 "bulk_moduli", "steps", "rtols", "repeats", "jobs", "cache"};
+                                                 "bulk_moduli", "steps", "rtols", "repeats", "jobs", "cache",
+                                                 "max_work_steps"};
   return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
 }
 
@@ -174,7 +171,6 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
     } else if (name == "scenarios") {
       config.scenarios.clear();
       for (const auto& s : split_list(value)) config.scenarios.push_back(find_scenario(s).name);
-      if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
     } else if (name == "models") {
       config.models.clear();
       for (const auto& s : split_list(value)) config.models.push_back(parse_jack_model(s));
@@ -196,6 +192,8 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       config.jobs = static_cast<int>(parse_count(option, value, 1, kMaxJobs));
     } else if (name == "cache") {
       config.cache_dir = value;
+    } else if (name == "max_work_steps") {
+      config.max_work_steps = static_cast<double>(parse_count(option, value, 1, 1000000000000000L));
     } else if (name != "config") {
       throw InputError("sweep: unknown option '" + option + "'; see 'frictionlab sweep --help'");
     }
@@ -238,6 +236,7 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
     throw InputError("reference_rtol = " + number_text(config.reference_rtol) +
                      " is out of range; allowed: > 0 and <= 1e-6 (a reference must be tighter than the cases)");
   if (config.masses_kg.empty()) throw InputError("masses: at least one mass is required");
+  if (config.bulk_moduli_Pa.empty()) throw InputError("bulk_moduli: at least one value is required");
   if (!config.cache_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(config.cache_dir, ec);
@@ -245,17 +244,17 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       throw InputError("--cache: '" + config.cache_dir + "' is not a folder that can be made (" +
                        (ec ? ec.message() : std::string("not a directory")) + ")");
   }
-  if (config.bulk_moduli_Pa.empty()) throw InputError("bulk_moduli: at least one value is required");
   // Every scenario's parameters with the pins, and every case's size, checked before any work.
   for (const SweepCase& c : plan_sweep(config).cases) {
     const double t_end = c.spec.system == SystemKind::actuator ? c.spec.actuator.t_end_s : c.spec.oscillator.t_end_s;
     check_output_size(c.spec, t_end);
-    if (method_info(c.spec.method).family == MethodFamily::fixed_step &&
-        !(std::ceil(t_end / c.spec.settings.step_s - 1e-9) <= c.spec.settings.max_work_steps))
-      throw InputError("--steps: " + number_text(c.spec.settings.step_s) + " needs " +
-                       number_text(std::ceil(t_end / c.spec.settings.step_s)) + " steps over t_end_s = " +
-                       number_text(t_end) + " s (" + (c.spec.scenario.empty() ? "oscillator" : c.spec.scenario) +
-                       "); allowed: at most " + number_text(c.spec.settings.max_work_steps) + " steps per run");
+    if (method_info(c.spec.method).family != MethodFamily::fixed_step) continue;
+    try {
+      fixed_step_count(t_end, c.spec.settings.step_s, c.spec.settings.max_work_steps);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--steps (") + (c.spec.scenario.empty() ? "oscillator" : c.spec.scenario) +
+                       "): " + e.what());
+    }
   }
   check_positive("--masses", config.masses_kg);
   check_positive("--bulk-moduli", config.bulk_moduli_Pa, true);
@@ -327,10 +326,6 @@ Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptio
   if (!spec.overlay_method.empty()) make_strategy(spec.overlay_method, spec.settings);
   return spec;
 }
-
-}  // namespace frictionlab
-
-namespace frictionlab {
 
 ScenarioRunsSpec scenario_runs_from_options(const RunOptions& settings, const RunOptions& parameters) {
   ScenarioRunsSpec spec;

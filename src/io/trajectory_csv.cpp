@@ -7,7 +7,7 @@ namespace frictionlab {
 void write_trajectory_csv_header(std::ostream& out, const StateLayout& layout) {
   out << "t_s,x_m,v_m_per_s,mode,friction_N";
   for (std::size_t i = 0; i < layout.names.size(); ++i)
-    if (i != layout.position_index && static_cast<int>(i) != layout.velocity_index) out << ',' << layout.names[i];
+    if (layout.is_other_state(i)) out << ',' << layout.names[i];
   out << '\n';
 }
 
@@ -16,7 +16,7 @@ void write_trajectory_csv_row(std::ostream& out, const StateLayout& layout, doub
   out << t_s << ',' << state[layout.position_index] << ',' << velocity_m_per_s << ',' << to_string(mode) << ','
       << friction_N;
   for (std::size_t i = 0; i < layout.names.size(); ++i)
-    if (i != layout.position_index && static_cast<int>(i) != layout.velocity_index) out << ',' << state[i];
+    if (layout.is_other_state(i)) out << ',' << state[i];
   out << '\n';
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "frictionlab/parameter_table.hpp"
 #include "frictionlab/parameters.hpp"
 
 namespace frictionlab {
@@ -30,13 +31,6 @@ std::vector<std::string> cells_of(const std::string& line) {
   while (std::getline(s, cell, ',')) cells.push_back(trimmed(cell));
   if (!line.empty() && line.back() == ',') cells.push_back("");
   return cells;
-}
-
-std::string shown(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
 }
 
 }  // namespace
@@ -79,10 +73,10 @@ std::string input_table_problem(const std::vector<InputPoint>& points) {
   if (points.size() < 2) return "needs at least two rows, found " + std::to_string(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string row = "row " + std::to_string(i + 2) + ": ";
-    if (!std::isfinite(points[i].t_s)) return row + "t_s = " + shown(points[i].t_s) + " is not finite";
-    if (!std::isfinite(points[i].value)) return row + "the value " + shown(points[i].value) + " is not finite";
+    if (!std::isfinite(points[i].t_s)) return row + "t_s = " + format_value(points[i].t_s) + " is not finite";
+    if (!std::isfinite(points[i].value)) return row + "the value " + format_value(points[i].value) + " is not finite";
     if (i > 0 && !(points[i].t_s > points[i - 1].t_s))
-      return row + "t_s = " + shown(points[i].t_s) + " does not come after " + shown(points[i - 1].t_s) +
+      return row + "t_s = " + format_value(points[i].t_s) + " does not come after " + format_value(points[i - 1].t_s) +
              " (times must increase)";
   }
   return "";
@@ -126,7 +120,7 @@ std::vector<InputPoint> read_input_table(const std::string& field, const std::st
         throw InputError(at + column + " = " + cells[c] + " is out of range; allowed: finite");
     }
     if (!points.empty() && !(numbers[0] > points.back().t_s))
-      throw InputError(at + "t_s = " + cells[0] + " does not come after " + shown(points.back().t_s) +
+      throw InputError(at + "t_s = " + cells[0] + " does not come after " + format_value(points.back().t_s) +
                        " (the rows must be sorted by increasing time)");
     points.push_back({numbers[0], numbers[1]});
   }

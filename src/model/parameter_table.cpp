@@ -112,12 +112,16 @@ const std::vector<Field<O>>& oscillator_fields() {
   return fields;
 }
 
+}  // namespace
+
 std::string format_value(double v) {
   std::ostringstream s;
   s.precision(10);
   s << v;
   return s.str();
 }
+
+namespace {
 
 template <class P>
 std::optional<double> value_of(const P& p, const Field<P>& f) {

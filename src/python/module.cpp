@@ -24,7 +24,6 @@ namespace {
 py::dict trajectory_columns(const TrajectoryRecorder& t) {
   const std::size_t rows = t.rows.size();
   const std::size_t ix = t.layout.position_index;
-  const int iv = t.layout.velocity_index;
   auto column = [&](auto value_of) {
     py::array_t<double> a(static_cast<py::ssize_t>(rows));
     auto out = a.mutable_unchecked<1>();
@@ -42,7 +41,7 @@ py::dict trajectory_columns(const TrajectoryRecorder& t) {
   columns["mode"] = modes;
   columns["friction_N"] = column([](const TrajectoryRecorder::Row& r) { return r.friction_N; });
   for (std::size_t i = 0; i < t.layout.names.size(); ++i)
-    if (i != ix && static_cast<int>(i) != iv)
+    if (t.layout.is_other_state(i))
       columns[py::str(t.layout.names[i])] = column([i](const TrajectoryRecorder::Row& r) { return r.state[i]; });
   return columns;
 }

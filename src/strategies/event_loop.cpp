@@ -138,12 +138,15 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     problem.roots(at_t, state, out.data());
     ++loop_root_evals;
   };
+  bool any_directed = false;  // a guard with a firing direction exists in this segment (kinks have none)
   auto restart = [&] {
     problem.set_input_segment(segment);
     integrator->restart(t, y.data(), problem.guard_directions(), stop_time);
     true_guards(t, integrator->state(), g);
     integrated.arm(g.data());
     g_start = g;
+    const std::vector<int>& directions = problem.guard_directions();
+    any_directed = std::any_of(directions.begin(), directions.end(), [](int d) { return d != 0; });
     steps_without_output = 0;
   };
   restart();
@@ -180,6 +183,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     // zero in its firing direction, or a root the integrator located.
     long fired = -1;
     double t_event = t_step;
+    bool end_read = false;  // g holds the guards at t_step
     const std::vector<int>& directions = problem.guard_directions();
     // Guard k, quiet at `quiet` and firing at `firing` within this step, fires
     // at the first instant it shows its firing sign (bisection on the
@@ -200,6 +204,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     };
     if (integrated.any_armed()) {
       true_guards(t_step, integrator->state(), g);
+      end_read = true;
       for (std::size_t k = 0; k < g.size(); ++k) {
         if (!integrated.armed(k) || g[k] == 0.0) continue;
         if (sgn(g[k]) != directions[k]) {
@@ -217,8 +222,9 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     // by CVODE at rtol 1e-8 to 1e-10). So every directed guard is also read at
     // the step's midpoint; one quiet at both ends but firing there fires at the
     // first instant it does, located by bisection as an armed guard is.
-    if (fired < 0 && stop != Integrator::Stop::root && problem.root_count() > 0) {
-      true_guards(t_step, integrator->state(), g_end);
+    if (fired < 0 && stop != Integrator::Stop::root && any_directed) {
+      if (end_read) g_end = g;
+      else true_guards(t_step, integrator->state(), g_end);
       const double mid = 0.5 * (t_previous + t_step);
       integrator->interpolate(mid, y_probe.data());
       true_guards(mid, y_probe.data(), g_mid);

@@ -39,6 +39,17 @@ void FixedStepScheme::advance(const FrictionSystem&, Instant, double h, const do
   forward_euler(size_, h, y, dydt, y_next);
 }
 
+double fixed_step_count(double t_end_s, double step_s, double max_work_steps) {
+  const double steps = std::ceil(t_end_s / step_s - 1e-9);
+  if (!(steps <= std::min(max_work_steps, 1e15))) {
+    std::ostringstream s;
+    s << "--step-s = " << step_s << " needs " << steps << " steps over t_end_s = " << t_end_s
+      << " s; allowed: at most --max-work-steps = " << max_work_steps << " (raise it to run this, up to 1e15)";
+    throw InputError(s.str());
+  }
+  return steps;
+}
+
 RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, double step_s, Observer& observer,
                          double max_work_steps) {
   StateLayout layout = system.state_layout();
@@ -59,15 +70,7 @@ RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, 
   const double stroke = system.stroke_limit_m();
   const double h = step_s;
   const double t_end = system.t_end_s();
-  // Counted in double first: a step count beyond a long is refused, not cast (undefined behaviour).
-  const double steps_needed = std::ceil(t_end / h - 1e-9);
-  if (!(steps_needed <= std::min(max_work_steps, 1e15))) {
-    std::ostringstream s;
-    s << "--step-s = " << h << " needs " << steps_needed << " steps over t_end_s = " << t_end
-      << " s; allowed: at most --max-work-steps = " << max_work_steps
-      << " (raise it to run this, up to 1e15)";
-    throw InputError(s.str());
-  }
+  const double steps_needed = fixed_step_count(t_end, h, max_work_steps);
   const long step_count = std::max(1L, static_cast<long>(steps_needed));
 
   // An input corner applies from the first step at or after it; one after
