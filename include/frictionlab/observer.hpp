@@ -2,6 +2,8 @@
 // its interpolant, so it delivers samples at exactly the times an observer asks.
 #pragma once
 
+#include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,13 +53,40 @@ class Observer {
 // dt_out_s = 0 means every step (an empty grid).
 std::vector<double> output_grid(double t_end_s, double dt_out_s);
 
+// A sample's state values, held inline up to a size every system here fits
+// (the actuator's DAE form with a friction state included): a fine output grid
+// then costs no allocation per row.
+class StateValues {
+ public:
+  static constexpr std::size_t inline_capacity = 8;
+  StateValues(const double* values, std::size_t size) : size_(size) {
+    if (size_ > inline_capacity) heap_.assign(values, values + size);
+    else std::copy(values, values + size, inline_.begin());
+  }
+  std::size_t size() const { return size_; }
+  const double* data() const { return size_ > inline_capacity ? heap_.data() : inline_.data(); }
+  const double* begin() const { return data(); }
+  const double* end() const { return data() + size_; }
+  double operator[](std::size_t i) const { return data()[i]; }
+  double at(std::size_t i) const {
+    if (i >= size_) throw std::out_of_range("StateValues::at: index " + std::to_string(i) + " >= size " + std::to_string(size_));
+    return data()[i];
+  }
+  double back() const { return data()[size_ - 1]; }
+
+ private:
+  std::size_t size_;
+  std::array<double, inline_capacity> inline_{};
+  std::vector<double> heap_;
+};
+
 // Keeps every sample and event in memory, in a form tests and writers can read.
 class TrajectoryRecorder : public Observer {
  public:
   TrajectoryRecorder() = default;
   explicit TrajectoryRecorder(std::vector<double> output_times) : times_(std::move(output_times)) {}
   const std::vector<double>& output_times() const override { return times_; }
-  void begin(const StateLayout& layout) override { this->layout = layout; }
+  void begin(const StateLayout& layout) override;
   void record(const Sample& sample) override;
   void on_event(const ModeEvent& event) override { events.push_back(event); }
   // The position column of every recorded row.
@@ -65,7 +94,7 @@ class TrajectoryRecorder : public Observer {
 
   struct Row {
     double t_s;
-    std::vector<double> state;
+    StateValues state;
     double velocity_m_per_s;
     FrictionMode mode;
     double friction_N;

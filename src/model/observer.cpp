@@ -35,8 +35,15 @@ std::vector<double> TrajectoryRecorder::positions() const {
   return x;
 }
 
+// Rows for the whole grid at once: growing the table row by row moved every
+// row at each reallocation and was most of the cost of a run on a fine grid.
+void TrajectoryRecorder::begin(const StateLayout& layout) {
+  this->layout = layout;
+  rows.reserve(rows.size() + times_.size());
+}
+
 void TrajectoryRecorder::record(const Sample& sample) {
-  rows.push_back({sample.t_s, std::vector<double>(sample.state, sample.state + sample.state_size),
+  rows.push_back(Row{sample.t_s, StateValues(sample.state, sample.state_size),
                   sample.velocity_m_per_s, sample.mode, sample.friction_N});
 }
 

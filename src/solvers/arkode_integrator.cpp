@@ -16,6 +16,7 @@ PackageCalls arkode_calls() {
   using C = SundialsCounts;
   return {Package::arkode, "ARKStepEvolve", ARK_TOO_MUCH_WORK, ARKStepGetDky, "ARKStepGetDky", ARKStepGetRootInfo,
           "ARKStepGetRootInfo",
+          nullptr, nullptr, nullptr, nullptr,  // its interpolant's degree is not reported: every sample asks ARKStepGetDky
           {{ARKStepGetNumSteps, "ARKStepGetNumSteps", &C::steps},
            // The whole right-hand side is treated implicitly: its evaluations are fi's.
            {[](void* m, long* n) { long explicit_evals = 0; return ARKStepGetNumRhsEvals(m, &explicit_evals, n); },

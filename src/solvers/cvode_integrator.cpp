@@ -13,6 +13,7 @@ using sundials::Package;
 PackageCalls cvode_calls() {
   using C = SundialsCounts;
   return {Package::cvode, "CVode", CV_TOO_MUCH_WORK, CVodeGetDky, "CVodeGetDky", CVodeGetRootInfo, "CVodeGetRootInfo",
+          CVodeGetLastOrder, "CVodeGetLastOrder", CVodeGetCurrentTime, "CVodeGetCurrentTime",
           {{CVodeGetNumSteps, "CVodeGetNumSteps", &C::steps},
            {CVodeGetNumRhsEvals, "CVodeGetNumRhsEvals", &C::rhs_evals},
            {CVodeGetNumLinRhsEvals, "CVodeGetNumLinRhsEvals", &C::rhs_evals_jacobian},
@@ -64,9 +65,11 @@ class CvodeIntegrator : public SundialsIntegrator {
     check(CVodeSetStopTime(mem, stop_time), "CVodeSetStopTime", Package::cvode, t);
     stop_time_ = stop_time;
     t_ = t;
+    new_polynomial();
   }
 
   Stop step(double next_output, double& t_reached) override {
+    new_polynomial();
     const int flag = CVode(memory_.get(), next_output, y_, &t_, CV_ONE_STEP);
     throw_callback_error("CVode", t_);
     check(flag, "CVode", Package::cvode, t_, &data_.solver_message);

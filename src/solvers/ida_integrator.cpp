@@ -60,6 +60,7 @@ int jacobian(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUN
 PackageCalls ida_calls() {
   using C = SundialsCounts;
   return {Package::ida, "IDASolve", IDA_TOO_MUCH_WORK, IDAGetDky, "IDAGetDky", IDAGetRootInfo, "IDAGetRootInfo",
+          IDAGetLastOrder, "IDAGetLastOrder", IDAGetCurrentTime, "IDAGetCurrentTime",
           {{IDAGetNumSteps, "IDAGetNumSteps", &C::steps},
            {IDAGetNumResEvals, "IDAGetNumResEvals", &C::rhs_evals},
            {IDAGetNumLinResEvals, "IDAGetNumLinResEvals", &C::rhs_evals_jacobian},
@@ -125,9 +126,11 @@ class IdaIntegrator : public SundialsIntegrator {
     check(IDAGetConsistentIC(mem, yy_, yp_), "IDAGetConsistentIC", Package::ida, t);
     stop_time_ = stop_time;
     t_ = t;
+    new_polynomial();
   }
 
   Stop step(double next_output, double& t_reached) override {
+    new_polynomial();
     const int flag = IDASolve(memory_.get(), next_output, &t_, yy_, yp_, IDA_ONE_STEP);
     throw_callback_error("IDASolve", t_);
     check(flag, "IDASolve", Package::ida, t_, &data_.solver_message);

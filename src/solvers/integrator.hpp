@@ -73,6 +73,9 @@ class Integrator {
   virtual const double* state() const = 0;
   // The integrator's own interpolant at t inside the last internal step.
   virtual void interpolate(double t, double* y) = 0;
+  // How many samples the caller is about to ask inside the last step: a hint
+  // an integrator may use to choose how to evaluate its interpolant.
+  virtual void expect_samples(std::size_t /*count*/) {}
   // Indices of the root functions that crossed zero at the last Stop::root.
   virtual std::vector<std::size_t> roots_found() = 0;
   // Over the whole run, restarts included.

@@ -3,6 +3,7 @@
 // reporting of errors raised inside callbacks.
 #pragma once
 
+#include <algorithm>
 #include <exception>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "frictionlab/solver_error.hpp"
 #include "integrator.hpp"
 #include "sundials_support.hpp"
+#include "taylor_polynomial.hpp"
 
 namespace frictionlab {
 
@@ -55,6 +57,12 @@ struct PackageCalls {
   const char* get_dky_name;
   int (*get_root_info)(void*, int*);
   const char* get_root_info_name;
+  // The order of the last step's interpolating polynomial and where it ends
+  // (null where the package does not say: then every sample asks get_dky).
+  int (*get_last_order)(void*, int*);
+  const char* get_last_order_name;
+  int (*get_current_time)(void*, realtype*);
+  const char* get_current_time_name;
   struct Counter {
     int (*get)(void*, long*);
     const char* name;
@@ -79,9 +87,21 @@ class SundialsIntegrator : public Integrator {
     return total;
   }
 
+  // A sample asked of the package costs one call; reading its polynomial
+  // (taylor_polynomial.hpp) costs order + 1 calls, after which a sample costs
+  // almost nothing. The polynomial is read when more samples are expected in
+  // the step than that, or once as many have been asked directly (an event
+  // located by bisection). Both evaluate the same polynomial: they differ by
+  // round-off.
+  void expect_samples(std::size_t count) override { expected_samples_ = static_cast<long>(count); }
+
   void interpolate(double t, double* y) override {
+    if (!polynomial_read_ && polynomial_worth_reading()) read_polynomial();
+    if (polynomial_read_) return polynomial_.evaluate(t, y);
+    ++direct_samples_;
     sundials::check(calls_.get_dky(memory(), t, 0, interpolated_), calls_.get_dky_name, calls_.package, t);
-    for (std::size_t i = 0; i < interpolated_.size(); ++i) y[i] = interpolated_.data()[i];
+    const double* values = interpolated_.data();
+    std::copy(values, values + interpolated_.size(), y);
   }
 
   std::vector<std::size_t> roots_found() override {
@@ -104,6 +124,12 @@ class SundialsIntegrator : public Integrator {
       : calls_(std::move(calls)), interpolated_(problem.size(), context_) {
     data_.problem = &problem;
     data_.scales = settings.scales;
+    // get_dky forms its result with N_VLinearCombination on this vector: fused,
+    // that is one loop instead of a scale and a linear sum per history vector
+    // (the same operations in the same order). The packages' own vectors keep
+    // their defaults.
+    sundials::check(N_VEnableLinearCombination_Serial(interpolated_, SUNTRUE), "N_VEnableLinearCombination_Serial",
+                    calls_.package, 0.0);
   }
 
   virtual void* memory() const = 0;
@@ -121,6 +147,14 @@ class SundialsIntegrator : public Integrator {
       sundials::check(counter.get(memory(), &(c.*counter.field)), counter.name, calls_.package, t_);
     c.rhs_evals_jacobian += uncounted_jacobian_evals();
     return c;
+  }
+
+  // After every step and restart: the interpolant is a new polynomial.
+  void new_polynomial() {
+    order_ = -1;
+    polynomial_read_ = false;
+    direct_samples_ = 0;
+    expected_samples_ = 0;
   }
 
   // Before a re-initialisation, which zeroes SUNDIALS' own counters.
@@ -152,7 +186,32 @@ class SundialsIntegrator : public Integrator {
     s.error_test_failures += c.error_test_failures;
   }
 
+  bool polynomial_worth_reading() {
+    if (calls_.get_last_order == nullptr) return false;
+    if (order_ < 0)
+      sundials::check(calls_.get_last_order(memory(), &order_), calls_.get_last_order_name, calls_.package, t_);
+    return expected_samples_ - direct_samples_ > order_ + 1 || direct_samples_ > order_;
+  }
+
+  void read_polynomial() {
+    double t_end = 0.0;
+    sundials::check(calls_.get_current_time(memory(), &t_end), calls_.get_current_time_name, calls_.package, t_);
+    const std::size_t n = interpolated_.size();
+    const double* values = interpolated_.data();
+    polynomial_.read(t_end, order_, n, [&](int k, double* out) {
+      // A step that ended where it returned left the solution there in state().
+      if (k == 0 && t_end == t_) return static_cast<void>(std::copy(state(), state() + n, out));
+      sundials::check(calls_.get_dky(memory(), t_end, k, interpolated_), calls_.get_dky_name, calls_.package, t_end);
+      std::copy(values, values + n, out);
+    });
+    polynomial_read_ = true;
+  }
+
   SolverStats total_;
+  TaylorPolynomial polynomial_;  // the last step's, when polynomial_read_
+  bool polynomial_read_ = false;
+  int order_ = -1;  // of the last step's polynomial; -1: not asked yet
+  long direct_samples_ = 0, expected_samples_ = 0;
 };
 
 }  // namespace frictionlab

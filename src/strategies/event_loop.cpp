@@ -178,6 +178,12 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     const double next_wanted = every_step || ahead >= wanted.size() ? stop_time : std::min(wanted[ahead], stop_time);
     const Integrator::Stop stop = integrator->step(next_wanted, t_step);
     if (++steps_without_output > settings.max_steps) throw integrator->too_much_work(settings.max_steps, t_step);
+    {
+      // The samples this step will take: the grid's points in it and the midpoint guard read.
+      std::size_t samples = any_directed ? 1 : 0;
+      for (std::size_t k = next_output; k < wanted.size() && wanted[k] <= t_step; ++k) ++samples;
+      integrator->expect_samples(samples);
+    }
 
     // Which guard fires first in this step, if any: an armed guard leaving
     // zero in its firing direction, or a root the integrator located.
