@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "frictionlab/parameter_table.hpp"
+#include "io/csv_number.hpp"
 #include "io/summaries.hpp"
 
 namespace frictionlab {
@@ -101,8 +102,11 @@ void write_figure3_csv(std::ostream& out, const std::vector<Figure3Curve>& curve
   out << '\n';
   const auto& grid = curves.front().outcome.trajectory.rows;
   for (std::size_t row = 0; row < grid.size(); ++row) {
-    out << grid[row].t_s;
-    for (const auto& c : curves) out << ',' << position_at(c, row);
+    put_number(out, grid[row].t_s);
+    for (const auto& c : curves) {
+      out << ',';
+      put_number(out, position_at(c, row));
+    }
     out << '\n';
   }
 }
@@ -112,8 +116,15 @@ void write_figure3_traces_csv(std::ostream& out, const std::vector<Figure3Curve>
   for (const auto& c : curves) {
     for (std::size_t row = 0; row < c.outcome.trajectory.rows.size(); ++row) {
       const auto& r = c.outcome.trajectory.rows[row];
-      out << c.column << ',' << r.t_s << ',' << position_at(c, row) << ',' << r.velocity_m_per_s << ','
-          << to_string(r.mode) << ',' << r.friction_N << '\n';
+      out << c.column << ',';
+      put_number(out, r.t_s);
+      out << ',';
+      put_number(out, position_at(c, row));
+      out << ',';
+      put_number(out, r.velocity_m_per_s);
+      out << ',' << to_string(r.mode) << ',';
+      put_number(out, r.friction_N);
+      out << '\n';
     }
   }
 }

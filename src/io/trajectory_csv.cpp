@@ -1,6 +1,7 @@
 #include <ostream>
 
 #include "frictionlab/io.hpp"
+#include "csv_number.hpp"
 
 namespace frictionlab {
 
@@ -13,10 +14,18 @@ void write_trajectory_csv_header(std::ostream& out, const StateLayout& layout) {
 
 void write_trajectory_csv_row(std::ostream& out, const StateLayout& layout, double t_s, const double* state,
                               double velocity_m_per_s, FrictionMode mode, double friction_N) {
-  out << t_s << ',' << state[layout.position_index] << ',' << velocity_m_per_s << ',' << to_string(mode) << ','
-      << friction_N;
-  for (std::size_t i = 0; i < layout.names.size(); ++i)
-    if (layout.is_other_state(i)) out << ',' << state[i];
+  put_number(out, t_s);
+  out << ',';
+  put_number(out, state[layout.position_index]);
+  out << ',';
+  put_number(out, velocity_m_per_s);
+  out << ',' << to_string(mode) << ',';
+  put_number(out, friction_N);
+  for (std::size_t i = 0; i < layout.names.size(); ++i) {
+    if (!layout.is_other_state(i)) continue;
+    out << ',';
+    put_number(out, state[i]);
+  }
   out << '\n';
 }
 

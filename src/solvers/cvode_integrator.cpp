@@ -38,6 +38,7 @@ class CvodeIntegrator : public SundialsIntegrator {
         max_error_test_failures_(settings.max_error_test_failures),
         max_convergence_failures_(settings.max_convergence_failures) {
     absolute_tolerances(settings, abstol_);
+    check(N_VEnableFusedOps_Serial(y_, SUNTRUE), "N_VEnableFusedOps_Serial", Package::cvode, 0.0);
   }
 
   void restart(double t, const double* y, const std::vector<int>& directions, double stop_time) override {
