@@ -18,12 +18,13 @@ namespace {
 // Coulomb friction decided from the speed at the start of the step (a stuck
 // contact balances the active force up to FSJ), plus the friction work
 // W' = FF v as an owned state.
-class CoulombWithWork : public FixedStepScheme {
+class CoulombWithWork final : public FixedStepScheme {
  public:
-  std::vector<std::string> owned_state_names() const override { return {"friction_work_J"}; }
-  void initial_owned_state(double* owned) const override { owned[0] = 0.0; }
-  FrictionDecision decide(const FrictionSystem& system, Instant at, const double* y, bool, double* dydt,
-                          long& rhs_evals) override {
+  std::vector<std::string> owned_state_names() const { return {"friction_work_J"}; }
+  void initial_owned_state(double* owned) const { owned[0] = 0.0; }
+  template <class System>
+  FrictionDecision decide(const System& system, Instant at, const double* y, bool, double* dydt,
+                          long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
     FrictionDecision d{};

@@ -33,7 +33,7 @@ struct ActuatorLayout {
   int size = 0;
 };
 
-class Actuator : public FrictionSystem {
+class Actuator final : public FrictionSystem {
  public:
   // Validates the parameters and the combination with the model; throws InputError.
   Actuator(const ActuatorParameters& parameters, JackModel model);

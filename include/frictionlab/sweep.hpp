@@ -41,7 +41,11 @@ struct SweepConfig {
   OscillatorParameters oscillator;
   double dt_out_s = 1e-4;
   double reference_rtol = 1e-12;    // the reference: event-cvode at this rtol (= atol fraction)
-  int repeats = 3;                  // wall_s is the median of this many runs
+  int repeats = 3;                  // wall_s is the median of up to this many runs
+  // A case stops repeating once its runs took this long in total: a run that
+  // long is its own median to well under the machine's noise, and repeating
+  // the longest cases was most of a sweep's time.
+  double repeat_budget_s = 0.05;
   double max_work_steps = StrategySettings{}.max_work_steps;  // per fixed-step case
   int jobs = 1;
   std::string cache_dir;            // reference cache on disk; empty: in memory only
@@ -97,6 +101,7 @@ struct SweepRow {
   double lost_motion_mean_s = NAN, lost_motion_err_s = NAN;
   double model_err_linf_m = NAN;  // first-order rows: against the second-order reference
   double wall_s = NAN;
+  int wall_runs = 0;  // the runs wall_s is the median of
   SolverStats stats;
   double stiffness_ratio = NAN;        // |lambda|max / |lambda|min of the slip-mode Jacobian
   double fastest_eigenvalue_per_s = NAN;

@@ -71,7 +71,8 @@ void add_sweep_command(CLI::App& root, int& status) {
   c.setting("bulk_moduli", "LIST", "Pa, inf = incompressible", "1e8,1e9,1e10,1e11,inf");
   c.setting("steps", "LIST", "fixed-step ladder, s", "1e-4,3e-5,1e-5,3e-6,1e-6,3e-7,1e-7,3e-8");
   c.setting("rtols", "LIST", "adaptive ladder", "1e-3,1e-4,...,1e-10");
-  c.setting("repeats", "N", "wall time is the median of N runs", "3");
+  c.setting("repeats", "N", "wall time is the median of up to N runs", "3");
+  c.setting("repeat_budget_s", "SECONDS", "a case stops repeating once its runs took this long", "0.05");
   c.setting("jobs", "N", "parallel cases", "the machine's cores");
   c.setting("cache", "DIR", "reference cache folder (default: none, in memory)");
   c.setting("max_work_steps", "N", "refuse a fixed-step rung needing more steps on any case", "1e9");

@@ -201,9 +201,11 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
   RunOutcome outcome;
   std::vector<double> walls;
   try {
-    for (int r = 0; r < std::max(1, config.repeats); ++r) {
+    double timed_s = 0.0;
+    for (int r = 0; r < std::max(1, config.repeats) && !(timed_s >= config.repeat_budget_s); ++r) {
       outcome = execute(spec, *system, *strategy);
       walls.push_back(outcome.wall_s);
+      timed_s += outcome.wall_s;
     }
   } catch (const SolverError& e) {
     const RunStatus status = e.kind() == SolverError::Kind::chattering ? RunStatus::chattering
@@ -214,6 +216,7 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
     return ended(RunStatus::not_applicable, e.what());
   }
   row.wall_s = median(walls);
+  row.wall_runs = static_cast<int>(walls.size());
   row.stats = outcome.result.stats;
 
   const std::vector<double> x = outcome.trajectory.positions();
@@ -278,7 +281,7 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
   out << "system,scenario,model,method,family,method_parameters,mass_kg,bulk_modulus_Pa,accuracy_setting,status,status_detail,err_linf_m,err_rms_m,err_final_m,"
          "event_time_err_s,events_matched,events_missed,events_spurious,static_error_m,stick_slip_transitions,reversals,"
-         "lost_motion_mean_s,lost_motion_err_s,model_err_linf_m,wall_s,"
+         "lost_motion_mean_s,lost_motion_err_s,model_err_linf_m,wall_s,wall_runs,"
          "steps,rhs_evals,rhs_evals_jacobian,jac_evals,root_evals,events,restarts,stiffness_ratio,"
          "fastest_eigenvalue_per_s,explicit_step_bound_s,reference_trust_m\n";
   auto num = [&](double x) {
@@ -304,7 +307,7 @@ void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
         << num(r.err_rms_m) << ',' << num(r.err_final_m) << ',' << num(r.event_time_err_s) << ','
         << count(r.events_matched) << ',' << count(r.events_missed) << ',' << count(r.events_spurious) << ','
         << num(r.static_error_m) << ',' << count(r.stick_slip_transitions) << ',' << count(r.reversals) << ','
-        << num(r.lost_motion_mean_s) << ',' << num(r.lost_motion_err_s) << ',' << num(r.model_err_linf_m) << ',' << num(r.wall_s) << ','
+        << num(r.lost_motion_mean_s) << ',' << num(r.lost_motion_err_s) << ',' << num(r.model_err_linf_m) << ',' << num(r.wall_s) << ',' << count(r.wall_runs) << ','
         << count(r.stats.steps) << ',' << count(r.stats.rhs_evals) << ',' << count(r.stats.rhs_evals_jacobian) << ','
         << count(r.stats.jacobian_evals) << ',' << count(r.stats.root_evals) << ',' << count(r.stats.events) << ','
         << count(r.stats.restarts) << ',' << num(r.stiffness_ratio) << ',' << num(r.fastest_eigenvalue_per_s) << ','
@@ -360,6 +363,7 @@ nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) 
                        {"trust", "max position difference to the second reference method at the same tolerance "
                                  "and to the first at a ten times looser one"}}},
         {"repeats", config.repeats},
+        {"repeat_budget_s", config.repeat_budget_s},
         {"jobs", config.jobs},
         {"actuator_parameters", parameters_json(pins)},
         {"oscillator_parameters", parameters_json(oscillator_pins)}}},

@@ -110,12 +110,18 @@ void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
       c.ladders["rtol"] = numbers(need_array(), key);
     } else if (is_method_parameter(key)) {
       c.method_parameter_axes[key] = numbers(need_array(), key);
-    } else if (key == "repeats" || key == "jobs" || key == "dt_out_s" || key == "reference_rtol") {
+    } else if (key == "repeats" || key == "repeat_budget_s" || key == "jobs" || key == "dt_out_s" ||
+               key == "reference_rtol") {
       auto x = node.value<double>();
       if (!x) throw InputError("sweep config: " + key + " must be a number");
       if (key == "repeats") c.repeats = static_cast<int>(count_from("sweep config: repeats", *x, 1, 1000));
       if (key == "jobs") c.jobs = static_cast<int>(count_from("sweep config: jobs", *x, 1, kMaxJobs));
       if (key == "dt_out_s") c.dt_out_s = *x;
+      if (key == "repeat_budget_s") {
+        if (!(*x >= 0.0) || !std::isfinite(*x))
+          throw InputError("sweep config: repeat_budget_s = " + number_text(*x) + " is out of range; allowed: >= 0, finite");
+        c.repeat_budget_s = *x;
+      }
       if (key == "reference_rtol") c.reference_rtol = *x;
     } else if (key == "cache_dir") {
       auto text = node.value<std::string>();
@@ -127,7 +133,7 @@ void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
       apply_parameters(c.oscillator, *node.as_table(), key);
     } else {
       throw InputError("sweep config: unknown key '" + key +
-                       "'; known: systems, scenarios, models, methods, masses, bulk_moduli, fixed_steps, rtols, repeats, "
+                       "'; known: systems, scenarios, models, methods, masses, bulk_moduli, fixed_steps, rtols, repeats, repeat_budget_s, "
                        "jobs, dt_out_s, reference_rtol, cache_dir, the methods' parameters (" +
                        method_parameter_names() + "), [parameters], [oscillator]");
     }

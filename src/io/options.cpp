@@ -152,7 +152,7 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
 
 bool is_sweep_setting(const std::string& name) {
   static const std::vector<std::string> names = {"config", "systems", "scenarios", "models", "methods", "masses",
-                                                 "bulk_moduli", "steps", "rtols", "repeats", "jobs", "cache",
+                                                 "bulk_moduli", "steps", "rtols", "repeats", "repeat_budget_s", "jobs", "cache",
                                                  "max_work_steps"};
   return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
 }
@@ -188,6 +188,10 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       config.method_parameter_axes[own->name] = numbers(own->option, value);
     } else if (name == "repeats") {
       config.repeats = static_cast<int>(parse_count(option, value, 1, 1000));
+    } else if (name == "repeat_budget_s") {
+      config.repeat_budget_s = parse_number(option, value);
+      if (!(config.repeat_budget_s >= 0.0) || !std::isfinite(config.repeat_budget_s))
+        throw InputError(option + " = " + value + " is out of range; allowed: >= 0 (0 = run each case once), finite");
     } else if (name == "jobs") {
       config.jobs = static_cast<int>(parse_count(option, value, 1, kMaxJobs));
     } else if (name == "cache") {

@@ -9,10 +9,11 @@ namespace {
 
 // The paper's scheme (docs/model.md section 3): its friction block, forward
 // Euler, and Borello's zero-crossing reset.
-class BorelloScheme : public FixedStepScheme {
+class BorelloScheme final : public FixedStepScheme {
  public:
-  FrictionDecision decide(const FrictionSystem& system, Instant at, const double* y, bool at_stop, double* dydt,
-                          long& rhs_evals) override {
+  template <class System>
+  FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
+                          long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     // The active force is evaluated only where the block needs it (not in plain
     // slip, the common case): rates() evaluates it again anyway.
@@ -58,8 +59,9 @@ class BorelloScheme : public FixedStepScheme {
     return decision;
   }
 
-  void advance(const FrictionSystem& system, Instant, double h, const double* y, const double* dydt,
-               FrictionDecision&, double* y_next, long&) override {
+  template <class System>
+  void advance(const System& system, Instant, double h, const double* y, const double* dydt,
+               FrictionDecision&, double* y_next, long&) {
     forward_euler(size_, h, y, dydt, y_next);
     if (!system.has_inertia()) return;
     // Borello's zero-crossing reset: a slip speed that changes sign (or reaches
@@ -70,7 +72,7 @@ class BorelloScheme : public FixedStepScheme {
     if (slip != 0.0 && (y_next[iv] - surface_v) * slip <= 0.0) y_next[iv] = surface_v;
   }
 
-  void end_step(const FrictionDecision& decision, bool clamped_into_stop) override {
+  void end_step(const FrictionDecision& decision, bool clamped_into_stop) {
     velocity_memory_ = clamped_into_stop ? 0.0 : decision.velocity_m_per_s;
   }
 
@@ -81,8 +83,7 @@ class BorelloScheme : public FixedStepScheme {
 }  // namespace
 
 std::unique_ptr<Strategy> make_borello_fixed(const StrategySettings& settings) {
-  return std::make_unique<FixedStepStrategy>("borello-fixed", settings, false,
-                                             [] { return std::make_unique<BorelloScheme>(); });
+  return make_fixed_step_strategy<BorelloScheme>("borello-fixed", settings, false, [] { return BorelloScheme(); });
 }
 
 }  // namespace frictionlab

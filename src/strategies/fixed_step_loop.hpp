@@ -4,13 +4,23 @@
 // the scheme's own linear interpolant on the output grid, the mode-change log
 // and the explicit-stability warning. A scheme supplies its friction decision
 // and, if it is not forward Euler, its own update.
+//
+// The loop is one template over the system and the scheme types, so that in
+// the hot loop neither is a virtual call: a FixedStepStrategy runs it on the
+// Actuator directly (a final class) and on any other FrictionSystem through
+// its interface. (Through virtual calls the loop cost 35 ns a step against 17
+// ns for a bare loop of the same scheme: bench/bench_baselines.cpp.)
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "frictionlab/actuator.hpp"
+#include "frictionlab/solver_error.hpp"
 #include "frictionlab/strategy.hpp"
 
 namespace frictionlab {
@@ -22,47 +32,159 @@ struct FrictionDecision {
   FrictionMode mode;
 };
 
+// What every scheme has unless it says otherwise. A scheme derives from this
+// and defines (templates over the system type, called on the concrete types):
+//   template <class System> FrictionDecision decide(const System&, Instant at,
+//       const double* y, bool at_stop, double* dydt, long& rhs_evals);
+// which decides the friction at the start of the step and leaves in dydt the
+// rates with it applied (the system's states first, then the scheme's own),
+// counting its rates() calls; at_stop: the position sits on a stroke end.
 class FixedStepScheme {
  public:
-  virtual ~FixedStepScheme() = default;
-
   // States the scheme owns beyond the system's (a friction model's internal
   // state), appended to the state vector and reported like the others.
-  virtual std::vector<std::string> owned_state_names() const { return {}; }
-  virtual void initial_owned_state(double* /*owned*/) const {}
-
-  // Decides the friction at the start of the step and leaves in dydt the rates
-  // with it applied (the system's states first, then the owned ones); counts
-  // its rates() calls in rhs_evals. at_stop: the position sits on a stroke end.
-  virtual FrictionDecision decide(const FrictionSystem& system, Instant at, const double* y, bool at_stop,
-                                  double* dydt, long& rhs_evals) = 0;
+  std::vector<std::string> owned_state_names() const { return {}; }
+  void initial_owned_state(double* /*owned*/) const {}
   // The state at the end of a step of length h (the last step is shorter),
-  // before the stroke clamp. Forward Euler unless the scheme says otherwise; an
-  // implicit scheme solves its own update here (linearisation.hpp gives the
-  // system's local Jacobian) and may revise the decision it reports.
-  virtual void advance(const FrictionSystem& system, Instant at, double h, const double* y, const double* dydt,
-                       FrictionDecision& decision, double* y_next, long& rhs_evals);
+  // before the stroke clamp: forward Euler unless the scheme hides this with
+  // its own (an implicit scheme solves its update there, with
+  // linearisation.hpp's local Jacobian, and may revise the decision it reports).
+  template <class System>
+  void advance(const System& /*system*/, Instant, double h, const double* y, const double* dydt,
+               FrictionDecision& /*decision*/, double* y_next, long& /*rhs_evals*/) {
+    forward_euler(size_, h, y, dydt, y_next);
+  }
   // Explicit schemes get the forward-Euler stability check (and its warning).
-  virtual bool explicit_update() const { return true; }
+  bool explicit_update() const { return true; }
   // After the clamp; clamped_into_stop: the step ended pressed onto a stop.
-  virtual void end_step(const FrictionDecision& /*decision*/, bool /*clamped_into_stop*/) {}
+  void end_step(const FrictionDecision& /*decision*/, bool /*clamped_into_stop*/) {}
+  // The full state vector's size, set by the loop.
+  void set_size(std::size_t size) { size_ = size; }
 
  protected:
   static void forward_euler(std::size_t size, double h, const double* y, const double* dydt, double* y_next) {
     for (std::size_t i = 0; i < size; ++i) y_next[i] = y[i] + h * dydt[i];
   }
-  std::size_t size_ = 0;  // the full state vector, set by the loop
-  friend RunResult run_fixed_step(const FrictionSystem&, FixedStepScheme&, double, Observer&, double);
+  std::size_t size_ = 0;
 };
 
-// A run needing more than max_work_steps steps is refused before it starts.
-RunResult run_fixed_step(const FrictionSystem& system, FixedStepScheme& scheme, double step_s, Observer& observer,
-                         double max_work_steps = 1e15);
+namespace fixed_step {
+const char* transition_cause(FrictionMode from, bool stopped_at_stroke_end);
+std::string stability_warning(const FrictionSystem& system, double step_s);
+// The step index from which each input corner applies.
+std::vector<long> corner_steps(const FrictionSystem& system, double step_s, double steps_needed);
+SolverError non_finite_state(const StateLayout& layout, std::size_t i, double t_s, double value,
+                             bool beyond_stability_bound);
+}  // namespace fixed_step
 
-// A fixed-step method: a fresh scheme per run on the shared loop.
+// A run needing more than max_work_steps steps is refused before it starts.
+template <class System, class Scheme>
+RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Observer& observer,
+                         double max_work_steps = 1e15) {
+  StateLayout layout = system.state_layout();
+  const std::vector<std::string> owned = scheme.owned_state_names();
+  layout.names.insert(layout.names.end(), owned.begin(), owned.end());
+  observer.begin(layout);
+  RunResult result;
+  if (auto warning = scheme.explicit_update() ? fixed_step::stability_warning(system, step_s) : ""; !warning.empty()) {
+    result.warnings.push_back(warning);
+    result.beyond_stability_bound = true;
+  }
+
+  const bool second_order = system.has_inertia();
+  const std::size_t n = layout.names.size();
+  scheme.set_size(n);
+  const std::size_t ix = system.position_index();
+  const std::size_t iv = system.velocity_index();
+  const double stroke = system.stroke_limit_m();
+  const double h = step_s;
+  const double t_end = system.t_end_s();
+  const double steps_needed = fixed_step_count(t_end, h, max_work_steps);
+  const long step_count = std::max(1L, static_cast<long>(steps_needed));
+  const std::vector<long> jump_steps = fixed_step::corner_steps(system, h, steps_needed);
+  std::size_t jumps_passed = 0;
+
+  const std::vector<double>& wanted = observer.output_times();
+  const bool every_step = wanted.empty();
+  std::size_t next_output = 0;
+
+  std::vector<double> y(n), y_next(n), dydt(n, 0.0), y_out(n);
+  system.initial_state(y.data());
+  scheme.initial_owned_state(y.data() + system.state_size());
+  bool at_stop = false;
+  FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k = 0
+
+  for (long k = 0; k <= step_count; ++k) {
+    const double t = k == step_count ? t_end : static_cast<double>(k) * h;
+    while (jumps_passed < jump_steps.size() && k >= jump_steps[jumps_passed]) ++jumps_passed;
+    const Instant at{t, static_cast<int>(jumps_passed)};
+
+    FrictionDecision decision = scheme.decide(system, at, y.data(), at_stop, dydt.data(), result.stats.rhs_evals);
+
+    // The mode at t = 0 is the initial condition, not an event.
+    auto log_mode_change = [&] {
+      if (k > 0 && decision.mode != previous_mode) {
+        const bool stopped_at_stroke_end = at_stop && decision.mode == FrictionMode::stuck;
+        observer.on_event(
+            {t, previous_mode, decision.mode, fixed_step::transition_cause(previous_mode, stopped_at_stroke_end)});
+        ++result.stats.events;
+      }
+      previous_mode = decision.mode;
+    };
+
+    if (k == step_count) {
+      log_mode_change();
+      if (every_step || next_output < wanted.size())
+        observer.record({t, y.data(), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+      result.final_state = y;
+      result.final_velocity_m_per_s = decision.velocity_m_per_s;
+      result.final_mode = decision.mode;
+      break;
+    }
+
+    const double t_next = k + 1 == step_count ? t_end : static_cast<double>(k + 1) * h;
+    const double hk = t_next - t;
+    scheme.advance(system, at, hk, y.data(), dydt.data(), decision, y_next.data(), result.stats.rhs_evals);
+    log_mode_change();  // after the update, which an implicit scheme may revise the decision in
+
+    at_stop = std::abs(y_next[ix]) >= stroke;
+    bool clamped_into_stop = false;
+    if (at_stop) {
+      const double side = sgn(y_next[ix]);
+      y_next[ix] = side * stroke;
+      if (second_order && y_next[iv] * side > 0.0) y_next[iv] = 0.0;
+      clamped_into_stop = decision.velocity_m_per_s * side > 0.0;
+    }
+    scheme.end_step(decision, clamped_into_stop);
+    // A non-finite state is a failure, never a result (beyond the bound: the scheme diverged).
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(y_next[i]))
+        throw fixed_step::non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
+
+    if (every_step) {
+      observer.record({t, y.data(), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+    } else {
+      // The scheme's own interpolant: states move linearly across a step; the
+      // first-order speed and the friction force are constant over it.
+      for (; next_output < wanted.size() && wanted[next_output] < t_next; ++next_output) {
+        const double theta = (wanted[next_output] - t) / hk;
+        for (std::size_t i = 0; i < n; ++i) y_out[i] = y[i] + theta * (y_next[i] - y[i]);
+        const double v_out = second_order ? y_out[iv] : decision.velocity_m_per_s;
+        observer.record({wanted[next_output], y_out.data(), n, v_out, decision.mode, decision.friction_N});
+      }
+    }
+    y.swap(y_next);
+    ++result.stats.steps;
+  }
+  return result;
+}
+
+// A fixed-step method: a fresh scheme per run on the shared loop, run on the
+// actuator's own type where the system is one.
+template <class Scheme>
 class FixedStepStrategy : public Strategy {
  public:
-  using SchemeFor = std::function<std::unique_ptr<FixedStepScheme>()>;
+  using SchemeFor = std::function<Scheme()>;
   // needs_speed_state: the scheme cannot run the first-order (degraded) jack.
   FixedStepStrategy(std::string name, const StrategySettings& settings, bool needs_speed_state, SchemeFor make)
       : name_(std::move(name)),
@@ -74,8 +196,10 @@ class FixedStepStrategy : public Strategy {
   RunResult run(const FrictionSystem& system, Observer& observer) const override {
     if (needs_speed_state_) require_speed_state(system, name_);
     else require_inertia(system, name_);
-    const std::unique_ptr<FixedStepScheme> scheme = make_();
-    return run_fixed_step(system, *scheme, step_s_, observer, max_work_steps_);
+    Scheme scheme = make_();
+    if (const auto* actuator = dynamic_cast<const Actuator*>(&system))
+      return run_fixed_step(*actuator, scheme, step_s_, observer, max_work_steps_);
+    return run_fixed_step(system, scheme, step_s_, observer, max_work_steps_);
   }
 
  private:
@@ -85,6 +209,12 @@ class FixedStepStrategy : public Strategy {
   bool needs_speed_state_;
   SchemeFor make_;
 };
+
+template <class Scheme>
+std::unique_ptr<Strategy> make_fixed_step_strategy(std::string name, const StrategySettings& settings,
+                                                   bool needs_speed_state, std::function<Scheme()> make) {
+  return std::make_unique<FixedStepStrategy<Scheme>>(std::move(name), settings, needs_speed_state, std::move(make));
+}
 
 // A stuck contact at a stroke end pushed into the stop stays, whatever |FA|.
 inline bool pinned_at_stop(bool at_stop, double active_force_N, double position_m) {

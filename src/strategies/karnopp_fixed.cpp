@@ -13,12 +13,13 @@
 namespace frictionlab {
 namespace {
 
-class KarnoppScheme : public FixedStepScheme {
+class KarnoppScheme final : public FixedStepScheme {
  public:
   explicit KarnoppScheme(double band) : band_(band) {}
 
-  FrictionDecision decide(const FrictionSystem& system, Instant at, const double* y, bool at_stop, double* dydt,
-                          long& rhs_evals) override {
+  template <class System>
+  FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
+                          long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
     const double slip = v - system.surface_velocity_m_per_s();
@@ -44,8 +45,7 @@ class KarnoppScheme : public FixedStepScheme {
 
 std::unique_ptr<Strategy> make_karnopp_fixed(const StrategySettings& settings) {
   const double band = settings.method_parameter("karnopp_band_m_per_s");
-  return std::make_unique<FixedStepStrategy>("karnopp-fixed", settings, true,
-                                             [band] { return std::make_unique<KarnoppScheme>(band); });
+  return make_fixed_step_strategy<KarnoppScheme>("karnopp-fixed", settings, true, [band] { return KarnoppScheme(band); });
 }
 
 }  // namespace frictionlab

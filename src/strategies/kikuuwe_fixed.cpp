@@ -30,13 +30,14 @@
 namespace frictionlab {
 namespace {
 
-class KikuuweScheme : public FixedStepScheme {
+class KikuuweScheme final : public FixedStepScheme {
  public:
   // The provisional decision (the mode the step starts in) and f(y, 0); the
   // step's own friction is decided by advance().
   // (Reported as such only for the run's last sample, which takes no step.)
-  FrictionDecision decide(const FrictionSystem& system, Instant at, const double* y, bool at_stop, double*,
-                          long&) override {
+  template <class System>
+  FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double*,
+                          long&) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
     const double slip = v - system.surface_velocity_m_per_s();
@@ -48,10 +49,11 @@ class KikuuweScheme : public FixedStepScheme {
             holds ? FrictionMode::stuck : slip_mode_for(active)};
   }
 
-  bool explicit_update() const override { return false; }
+  bool explicit_update() const { return false; }
 
-  void advance(const FrictionSystem& system, Instant at, double h, const double* y, const double*,
-               FrictionDecision& decision, double* y_next, long& rhs_evals) override {
+  template <class System>
+  void advance(const System& system, Instant at, double h, const double* y, const double*,
+               FrictionDecision& decision, double* y_next, long& rhs_evals) {
     const std::size_t n = system.state_size();
     const std::size_t iv = system.velocity_index(), ix = system.position_index();
     const CoulombFriction coulomb = system.friction();
@@ -108,8 +110,7 @@ class KikuuweScheme : public FixedStepScheme {
 }  // namespace
 
 std::unique_ptr<Strategy> make_kikuuwe_fixed(const StrategySettings& settings) {
-  return std::make_unique<FixedStepStrategy>("kikuuwe-fixed", settings, true,
-                                             [] { return std::make_unique<KikuuweScheme>(); });
+  return make_fixed_step_strategy<KikuuweScheme>("kikuuwe-fixed", settings, true, [] { return KikuuweScheme(); });
 }
 
 }  // namespace frictionlab
