@@ -203,3 +203,38 @@ TEST(IntegratorLayer, AGuardHeldAtZeroThatLeavesMidSegmentFiresWhereItLeaves) {
     EXPECT_NEAR(r.trajectory.events[0].t_s, 0.3, 1e-3);
   }
 }
+
+// A fine output grid is filled from the step's polynomial, read once as Taylor
+// coefficients at the step's end, instead of asking the package for every
+// sample; both must be the package's own interpolant, to round-off.
+TEST(IntegratorLayer, TheStepPolynomialReadOnceGivesThePackagesOwnInterpolant) {
+  for (const IntegratorFactory* make : {&kCvode, &kIda}) {
+    ViscousOscillator problem;
+    const std::unique_ptr<Integrator> integrator = (*make)(problem);
+    double y0[2];
+    problem.start(0.0, y0);
+    integrator->restart(0.0, y0, {}, 1.0);
+    double t_previous = 0.0, t = 0.0, worst = 0.0;
+    int steps = 0;
+    while (t < 0.5) {
+      integrator->step(1.0, t);
+      ++steps;
+      // One sample a step is asked of the package first (a later one would
+      // already come from the polynomial), at a point that moves across steps.
+      const double theta = 0.05 + 0.9 * std::fmod(0.618 * steps, 1.0);
+      const double at = t_previous + theta * (t - t_previous);
+      double asked[2], read[2];
+      integrator->expect_samples(1);
+      integrator->interpolate(at, asked);
+      integrator->expect_samples(50);
+      integrator->interpolate(at, read);
+      for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(asked[i] - read[i]) / (1.0 + std::abs(asked[i])));
+      t_previous = t;
+    }
+    EXPECT_GT(steps, 20);
+    EXPECT_LT(worst, 1e-13);
+    // Two different evaluations differ in round-off somewhere: exactly equal
+    // everywhere would mean the polynomial was never read.
+    EXPECT_GT(worst, 0.0);
+  }
+}

@@ -28,10 +28,11 @@ class ReferenceCache {
       : rtol_(reference_rtol), directory_(std::move(directory)) {}
   // The reference of the spec's system and model (its method and accuracy are ignored).
   std::shared_ptr<const Reference> get(const RunSpec& spec);
+  // Specs with the same key share one reference.
+  std::string key_of(const RunSpec& spec) const;
 
  private:
   std::shared_ptr<const Reference> compute(const RunSpec& spec) const;
-  std::string key_of(const RunSpec& spec) const;
 
   double rtol_;
   std::string directory_;

@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <numeric>
 #include <ostream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -254,26 +256,79 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
   return ended(RunStatus::ok, "");
 }
 
+namespace {
+
+// A case's cost in the units of a fixed step: its step count, or for an
+// adaptive method a typical run (a few milliseconds). Only the order matters.
+double estimated_cost(const SweepCase& c) {
+  const RunSpec& s = c.spec;
+  if (method_info(s.method).family != MethodFamily::fixed_step) return 1e5;
+  const double t_end_s = s.system == SystemKind::actuator ? s.actuator.t_end_s : s.oscillator.t_end_s;
+  return t_end_s / s.settings.step_s;
+}
+
+}  // namespace
+
 SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done) {
   const auto start = std::chrono::steady_clock::now();
   SweepPlan plan = plan_sweep(config);
   const std::vector<SweepCase>& cases = plan.cases;
   ReferenceCache cache(config.reference_rtol, config.cache_dir);
   std::vector<SweepRow> rows(cases.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex report;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
-      rows[i] = run_sweep_case(cases[i], config, cache);
-      std::lock_guard<std::mutex> lock(report);
-      if (on_done) on_done(rows[i]);
-    }
-  };
   const int jobs = static_cast<int>(std::clamp<long>(config.jobs, 1, std::min<long>(kMaxJobs, std::max<std::size_t>(cases.size(), 1))));
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  // Runs work(i) for i in order over the jobs, each taking the next index when free.
+  auto in_parallel = [jobs](std::size_t count, const std::function<void(std::size_t)>& work) {
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t i = next++; i < count; i = next++) work(i);
+    };
+    std::vector<std::thread> threads;
+    for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+  };
+
+  // First every distinct reference, spread over the jobs: computed on demand,
+  // the cases that shared one waited for it (the sweep used 1.2 of 2 cores).
+  // A reference that fails is kept as its failure and reported by its cases.
+  std::vector<RunSpec> references;
+  {
+    std::set<std::string> keys;
+    auto want = [&](const RunSpec& spec) {
+      if (keys.insert(cache.key_of(spec)).second) references.push_back(spec);
+    };
+    for (const SweepCase& c : cases) {
+      want(c.spec);
+      if (c.spec.system == SystemKind::actuator && c.spec.model == JackModel::first_order) {
+        RunSpec second = c.spec;
+        second.model = JackModel::second_order;
+        want(second);
+      }
+    }
+  }
+  in_parallel(references.size(), [&](std::size_t i) {
+    try {
+      cache.get(references[i]);
+    } catch (const std::exception&) {
+      // kept in the cache; each case needing it reports it
+    }
+  });
+
+  // Then the cases, the costliest first (the longest fixed-step rungs), so
+  // that no long case starts last and leaves the other jobs idle; rows stay in
+  // case order.
+  std::vector<std::size_t> order(cases.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<double> cost(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) cost[i] = estimated_cost(cases[i]);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::mutex report;
+  in_parallel(cases.size(), [&](std::size_t k) {
+    const std::size_t i = order[k];
+    rows[i] = run_sweep_case(cases[i], config, cache);
+    std::lock_guard<std::mutex> lock(report);
+    if (on_done) on_done(rows[i]);
+  });
   return {std::move(rows), std::move(plan.not_applicable),
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
 }
