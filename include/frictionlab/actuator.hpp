@@ -61,6 +61,9 @@ class Actuator final : public FrictionSystem {
   CoulombFriction friction() const override { return {p_.static_friction_N, p_.dynamic_friction_N}; }
   double stroke_limit_m() const override { return p_.stroke_limit_m; }
 
+  // The right-hand side and what it is made of are defined below, in the
+  // header: the fixed-step loop calls them on this (final) type millions of
+  // times a run, and inlined they cost half as much (bench/bench_baselines.cpp).
   double active_force_N(Instant at, const double* y) const override;
   void rates(Instant at, const double* y, double friction_N, double* dydt) const override;
   // u - limit and u + limit, u the servo-amplifier output before saturation.
@@ -93,6 +96,9 @@ class Actuator final : public FrictionSystem {
   double load_N(Instant at, double position_m) const;  // FR
 
  private:
+  double orifice_flow_m3_per_s(double spool_m, double load_pressure_Pa) const;
+  double incompressible_orifice_pressure_Pa(double spool_m, double velocity_m_per_s) const;
+
   ActuatorParameters p_;
   JackModel model_;
   ActuatorLayout layout_;
@@ -109,5 +115,69 @@ class Actuator final : public FrictionSystem {
     return static_cast<std::size_t>(std::clamp(at.input_segment, 0, static_cast<int>(corners_s_.size())));
   }
 };
+
+inline double Actuator::unsaturated_current_A(Instant at, const double* y, double velocity_m_per_s) const {
+  const double error_m = command_m(at) - y[layout_.position_m];
+  double u = p_.amplifier_gain_A_per_m * error_m - p_.derivative_gain_A_s_per_m * velocity_m_per_s;
+  if (layout_.error_integral_m_s >= 0) u += p_.integral_gain_A_per_m_s * y[layout_.error_integral_m_s];
+  return u;
+}
+
+inline double Actuator::current_A(Instant at, const double* y, double velocity_m_per_s) const {
+  return std::clamp(unsaturated_current_A(at, y, velocity_m_per_s), -p_.current_limit_A, p_.current_limit_A);
+}
+
+inline double Actuator::flow_m3_per_s(double spool_m, double load_pressure_Pa) const {
+  if (p_.flow_law == FlowLaw::linear) return p_.flow_gain_m2_per_s * spool_m - gp_ * load_pressure_Pa;
+  return orifice_flow_m3_per_s(spool_m, load_pressure_Pa);
+}
+
+inline double Actuator::load_pressure_Pa(const double* y, double velocity_m_per_s) const {
+  if (!incompressible_) return y[layout_.load_pressure_Pa];
+  const double spool = y[layout_.spool_m];
+  if (p_.flow_law == FlowLaw::linear) return (p_.flow_gain_m2_per_s * spool - p_.piston_area_m2 * velocity_m_per_s) / gp_;
+  return incompressible_orifice_pressure_Pa(spool, velocity_m_per_s);
+}
+
+inline double Actuator::load_N(Instant at, double position_m) const {
+  return load_.value(at.t_s, load_piece_[piece_index(at)]) + p_.load_stiffness_N_per_m * position_m;
+}
+
+inline double Actuator::active_force_N(Instant at, const double* y) const {
+  const double x = y[layout_.position_m];
+  if (model_ == JackModel::first_order) return blocked_force_N(y[layout_.spool_m]) - load_N(at, x);
+  const double v = y[layout_.velocity_m_per_s];
+  return p_.piston_area_m2 * load_pressure_Pa(y, v) - load_N(at, x) - p_.viscous_coefficient_N_s_per_m * v;
+}
+
+inline double Actuator::blocked_force_N(double spool_m) const {
+  return p_.piston_area_m2 * p_.flow_gain_m2_per_s * spool_m / gp_;
+}
+
+inline void Actuator::signal_chain_rates(Instant at, const double* y, double v, double pressure, double* dydt) const {
+  const double w = p_.servovalve_natural_frequency_rad_s;
+  const double spool = y[layout_.spool_m];
+  const double spool_velocity = y[layout_.spool_velocity_m_per_s];
+  dydt[layout_.spool_m] = spool_velocity;
+  dydt[layout_.spool_velocity_m_per_s] =
+      w * w * (p_.servovalve_gain_m_per_A * current_A(at, y, v) - spool) - 2.0 * p_.servovalve_damping * w * spool_velocity;
+  if (layout_.error_integral_m_s >= 0) dydt[layout_.error_integral_m_s] = command_m(at) - y[layout_.position_m];
+  if (layout_.load_pressure_Pa >= 0)
+    dydt[layout_.load_pressure_Pa] =
+        4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3 * (flow_m3_per_s(spool, pressure) - p_.piston_area_m2 * v);
+}
+
+inline void Actuator::rates(Instant at, const double* y, double friction_N, double* dydt) const {
+  const double active = active_force_N(at, y);
+  double v;
+  if (model_ == JackModel::second_order) {
+    v = y[layout_.velocity_m_per_s];
+    dydt[layout_.velocity_m_per_s] = (active - friction_N) / p_.jack_mass_kg;
+  } else {
+    v = (active - friction_N) / ceq_;
+  }
+  dydt[layout_.position_m] = v;
+  signal_chain_rates(at, y, v, layout_.load_pressure_Pa >= 0 ? y[layout_.load_pressure_Pa] : 0.0, dydt);
+}
 
 }  // namespace frictionlab

@@ -52,7 +52,12 @@ class InputSignal {
   static InputSignal table(std::vector<InputPoint> points);
 
   const std::vector<double>& corners_s() const { return corners_; }
-  double value(double t_s, int piece) const;
+  double value(double t_s, int piece) const {
+    // Held pieces inline: every rates() call of the Figure 3 actuator asks twice.
+    if (kind_ == Kind::constant) return from_;
+    if (kind_ == Kind::step) return piece >= 1 ? to_ : from_;
+    return moving_value(t_s, piece);
+  }
   // The right limit at t_s (every corner at or before it passed).
   double value_at(double t_s) const;
   // Where the input stops moving one way and starts moving the other, ascending,
@@ -66,6 +71,7 @@ class InputSignal {
 
  private:
   enum class Kind { constant, step, ramp, sine, table };
+  double moving_value(double t_s, int piece) const;
   Kind kind_ = Kind::constant;
   std::vector<double> corners_;
   double start_s_ = 0.0, from_ = 0.0, to_ = 0.0, rate_ = 0.0;  // step, ramp

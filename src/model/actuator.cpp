@@ -119,29 +119,13 @@ std::vector<double> Actuator::state_scales() const {
 
 void Actuator::initial_state(double* y) const { std::fill(y, y + state_size(), 0.0); }
 
-double Actuator::unsaturated_current_A(Instant at, const double* y, double velocity_m_per_s) const {
-  const double error_m = command_m(at) - y[layout_.position_m];
-  double u = p_.amplifier_gain_A_per_m * error_m - p_.derivative_gain_A_s_per_m * velocity_m_per_s;
-  if (layout_.error_integral_m_s >= 0) u += p_.integral_gain_A_per_m_s * y[layout_.error_integral_m_s];
-  return u;
-}
-
-double Actuator::current_A(Instant at, const double* y, double velocity_m_per_s) const {
-  return std::clamp(unsaturated_current_A(at, y, velocity_m_per_s), -p_.current_limit_A,
-                    p_.current_limit_A);
-}
-
-double Actuator::flow_m3_per_s(double spool_m, double load_pressure_Pa) const {
-  if (p_.flow_law == FlowLaw::linear) return p_.flow_gain_m2_per_s * spool_m - gp_ * load_pressure_Pa;
+double Actuator::orifice_flow_m3_per_s(double spool_m, double load_pressure_Pa) const {
   const double opening = std::max(0.0, 1.0 - sgn(spool_m) * load_pressure_Pa / p_.supply_pressure_Pa);
   return p_.flow_gain_m2_per_s * spool_m * std::sqrt(opening) - gl_ * load_pressure_Pa;
 }
 
-double Actuator::load_pressure_Pa(const double* y, double velocity_m_per_s) const {
-  if (!incompressible_) return y[layout_.load_pressure_Pa];
-  const double spool = y[layout_.spool_m];
+double Actuator::incompressible_orifice_pressure_Pa(double spool, double velocity_m_per_s) const {
   const double demand = p_.piston_area_m2 * velocity_m_per_s;
-  if (p_.flow_law == FlowLaw::linear) return (p_.flow_gain_m2_per_s * spool - demand) / gp_;
   // Orifice law: Q(P) - A v is strictly decreasing in P (the leakage term
   // guarantees it), so bracket the root and close in with Newton steps, falling
   // back to bisection whenever a step would leave the bracket (or the square
@@ -177,49 +161,6 @@ double Actuator::flow_pressure_derivative(double spool_m, double load_pressure_P
   const double opening = 1.0 - sgn(spool_m) * load_pressure_Pa / p_.supply_pressure_Pa;
   if (!(opening > 0.0)) return NAN;
   return -p_.flow_gain_m2_per_s * std::abs(spool_m) / (2.0 * p_.supply_pressure_Pa * std::sqrt(opening)) - gl_;
-}
-
-double Actuator::blocked_force_N(double spool_m) const {
-  return p_.piston_area_m2 * p_.flow_gain_m2_per_s * spool_m / gp_;
-}
-
-double Actuator::load_N(Instant at, double position_m) const {
-  return load_.value(at.t_s, load_piece_[piece_index(at)]) + p_.load_stiffness_N_per_m * position_m;
-}
-
-double Actuator::active_force_N(Instant at, const double* y) const {
-  const double x = y[layout_.position_m];
-  if (model_ == JackModel::first_order) return blocked_force_N(y[layout_.spool_m]) - load_N(at, x);
-  const double v = y[layout_.velocity_m_per_s];
-  return p_.piston_area_m2 * load_pressure_Pa(y, v) - load_N(at, x) - p_.viscous_coefficient_N_s_per_m * v;
-}
-
-void Actuator::rates(Instant at, const double* y, double friction_N, double* dydt) const {
-  const double active = active_force_N(at, y);
-  double v;
-  if (model_ == JackModel::second_order) {
-    v = y[layout_.velocity_m_per_s];
-    dydt[layout_.velocity_m_per_s] = (active - friction_N) / p_.jack_mass_kg;
-  } else {
-    v = (active - friction_N) / ceq_;
-  }
-  dydt[layout_.position_m] = v;
-  signal_chain_rates(at, y, v, layout_.load_pressure_Pa >= 0 ? y[layout_.load_pressure_Pa] : 0.0, dydt);
-}
-
-void Actuator::signal_chain_rates(Instant at, const double* y, double v, double pressure, double* dydt) const {
-  const double w = p_.servovalve_natural_frequency_rad_s;
-  const double spool = y[layout_.spool_m];
-  const double spool_velocity = y[layout_.spool_velocity_m_per_s];
-  dydt[layout_.spool_m] = spool_velocity;
-  dydt[layout_.spool_velocity_m_per_s] =
-      w * w * (p_.servovalve_gain_m_per_A * current_A(at, y, v) - spool) -
-      2.0 * p_.servovalve_damping * w * spool_velocity;
-  if (layout_.error_integral_m_s >= 0)
-    dydt[layout_.error_integral_m_s] = command_m(at) - y[layout_.position_m];
-  if (layout_.load_pressure_Pa >= 0)
-    dydt[layout_.load_pressure_Pa] = 4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3 *
-                                     (flow_m3_per_s(spool, pressure) - p_.piston_area_m2 * v);
 }
 
 void Actuator::kink_values(Instant at, const double* y, double friction_N, double* out) const {

@@ -190,7 +190,7 @@ InputSignal InputSignal::table(std::vector<InputPoint> points) {
   return s;
 }
 
-double InputSignal::value(double t_s, int piece) const {
+double InputSignal::moving_value(double t_s, int piece) const {
   switch (kind_) {
     case Kind::constant: return from_;
     case Kind::step: return piece >= 1 ? to_ : from_;

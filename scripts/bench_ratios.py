@@ -1,0 +1,63 @@
+#!/usr/bin/python3
+"""The ratios docs/performance.md reports, from one Google Benchmark JSON run of
+bench/bench_baselines.cpp (medians of the repetitions):
+
+  frictionlab_bench --benchmark_filter='OnGrid|Bare' --benchmark_repetitions=5 \
+      --benchmark_report_aggregates_only=true --benchmark_enable_random_interleaving=true \
+      --benchmark_out=bench.json --benchmark_out_format=json
+  /usr/bin/python3 scripts/bench_ratios.py bench.json
+"""
+import json
+import sys
+
+
+def medians(path):
+    runs = json.load(open(path))["benchmarks"]
+    out = {}
+    for r in runs:
+        if r.get("aggregate_name", "median") != "median":
+            continue
+        name = r.get("run_name", r["name"]).replace("_median", "")
+        out[name] = r
+    return out
+
+
+def main():
+    m = medians(sys.argv[1])
+    grids = {"0": "1 point", "1": "6001 points"}
+    print("| mass kg | rtol | grid | bare CVODE ms | event-cvode ms | ratio | event-ida ms | event-cvode RHS | bare RHS |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, bare in sorted(m.items()):
+        if not name.startswith("BM_BareCvodeLoop/"):
+            continue
+        args = name.split("/")[1:]
+        ours = m.get("BM_EventCvodeOnGrid/" + "/".join(args))
+        ida = m.get("BM_EventIdaOnGrid/" + "/".join(args))
+        if not ours:
+            continue
+        print(f"| {int(args[0]) / 1000:g} | 1e-{args[1]} | {grids[args[2]]} | {bare['real_time']:.3f} | "
+              f"{ours['real_time']:.3f} | {ours['real_time'] / bare['real_time']:.2f} | "
+              f"{ida['real_time'] if ida else float('nan'):.3f} | {ours.get('rhs_evals', 0):.0f} | "
+              f"{bare.get('rhs_evals', 0):.0f} |")
+    print()
+    print("| mass kg | rtol | event-cvode: 6001-point grid / 1 point |")
+    print("|---|---|---|")
+    for name, one in sorted(m.items()):
+        if name.startswith("BM_EventCvodeOnGrid/") and name.endswith("/0"):
+            fine = m.get(name[:-1] + "1")
+            args = name.split("/")[1:]
+            if fine:
+                print(f"| {int(args[0]) / 1000:g} | 1e-{args[1]} | {fine['real_time'] / one['real_time']:.2f} |")
+    bare = m.get("BM_BareBorelloPerStep")
+    lib = m.get("BM_BorelloFixedPerStep/2")
+    if bare and lib:
+        print()
+        print(f"borello-fixed {lib['ns_per_step']:.1f} ns a step, bare loop {bare['ns_per_step']:.1f} ns: "
+              f"{lib['ns_per_step'] / bare['ns_per_step']:.2f}x")
+    fig = m.get("BM_Figure3WholeRun")
+    if fig:
+        print(f"Figure 3, six curves in one process: {fig['real_time']:.1f} ms")
+
+
+if __name__ == "__main__":
+    main()
