@@ -26,6 +26,7 @@
 #include "fixed_step_loop.hpp"
 #include "frictionlab/linearisation.hpp"
 #include "frictionlab/parameters.hpp"
+#include "small_lu.hpp"
 
 namespace frictionlab {
 namespace {
@@ -60,24 +61,25 @@ class KikuuweScheme final : public FixedStepScheme {
     const double surface = system.surface_velocity_m_per_s();
 
     // Work space kept across steps: the step allocates nothing.
-    const Eigen::Index size = static_cast<Eigen::Index>(n);
-    f0_.resize(size);
-    f1_.resize(size);
-    system.rates(at, y, 0.0, f0_.data());
-    system.rates(at, y, 1.0, f1_.data());  // the rates are affine in FF
-    iteration_ = -h * jacobian_(system, at, y);
-    iteration_.diagonal().array() += 1.0;
-    lu_.compute(iteration_);
-    f1_ = h * (f1_ - f0_);
-    f0_ *= h;
-    a_ = lu_.solve(f0_);
-    c_ = lu_.solve(f1_);
-    const Eigen::VectorXd& a = a_;
-    const Eigen::VectorXd& c = c_;
+    a_.resize(n);
+    c_.resize(n);
+    system.rates(at, y, 0.0, a_.data());
+    system.rates(at, y, 1.0, c_.data());  // the rates are affine in FF
+    const Eigen::MatrixXd& jacobian = jacobian_(system, at, y);
+    iteration_.resize(n * n);  // I - h J, column-major
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t i = 0; i < n; ++i)
+        iteration_[i + j * n] = -h * jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) + (i == j ? 1.0 : 0.0);
+    lu_.factor(iteration_, n);
+    for (std::size_t i = 0; i < n; ++i) c_[i] = h * (c_[i] - a_[i]), a_[i] *= h;
+    lu_.solve(a_.data());
+    lu_.solve(c_.data());
+    const std::vector<double>& a = a_;
+    const std::vector<double>& c = c_;
     rhs_evals += 2 + 2 * static_cast<long>(n);  // f(y, 0), f(y, 1), the central-difference Jacobian
 
     const double slip = y[iv] - surface;
-    const double holding = -(slip + a(iv)) / c(iv);  // FF*: the force that stops it in this step
+    const double holding = -(slip + a[iv]) / c[iv];  // FF*: the force that stops it in this step
     const bool pinned = pinned_at_stop(at_stop_, holding, y[ix]);
     double friction = 0.0;
     FrictionMode mode = FrictionMode::stuck;
@@ -91,7 +93,7 @@ class KikuuweScheme final : public FixedStepScheme {
       else if (along < -coulomb.static_N && !pinned) mode = slip_mode_for(-ahead);
     }
     friction = mode == FrictionMode::stuck ? holding : coulomb.slip_force(mode);
-    for (std::size_t i = 0; i < n; ++i) y_next[i] = y[i] + a(static_cast<Eigen::Index>(i)) + friction * c(static_cast<Eigen::Index>(i));
+    for (std::size_t i = 0; i < n; ++i) y_next[i] = y[i] + a[i] + friction * c[i];
     if (mode == FrictionMode::stuck) {
       y_next[iv] = surface;  // exactly, not to round-off
       y_next[ix] = y[ix] + h * surface;
@@ -102,9 +104,9 @@ class KikuuweScheme final : public FixedStepScheme {
  private:
   bool at_stop_ = false;
   SlipJacobian jacobian_;
-  Eigen::VectorXd f0_, f1_, a_, c_;
-  Eigen::MatrixXd iteration_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::vector<double> a_, c_;  // h f(y, 0) then its solve; likewise for h df/dFF
+  std::vector<double> iteration_;
+  SmallLu lu_;
 };
 
 }  // namespace

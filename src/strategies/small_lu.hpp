@@ -1,0 +1,59 @@
+// LU with partial pivoting of a small dense matrix, without the overhead of a
+// dynamic-size library factorisation: kikuuwe-fixed factors a 4x4 to 6x6
+// matrix every step, and Eigen's PartialPivLU<MatrixXd> with its triangular
+// solves was half of that step (docs/performance.md). The operations are
+// Eigen's for small sizes, in its order (unblocked elimination, the first
+// largest pivot, column-oriented substitutions), so the results are the same.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace frictionlab {
+
+class SmallLu {
+ public:
+  // Factors the column-major n x n matrix held in matrix (overwritten).
+  void factor(std::vector<double>& matrix, std::size_t n) {
+    n_ = n;
+    lu_.swap(matrix);
+    pivots_.resize(n);
+    double* a = lu_.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      std::size_t pivot = k;
+      double biggest = std::abs(a[k + k * n]);
+      for (std::size_t i = k + 1; i < n; ++i)
+        if (std::abs(a[i + k * n]) > biggest) biggest = std::abs(a[i + k * n]), pivot = i;
+      pivots_[k] = pivot;
+      if (biggest != 0.0) {
+        if (pivot != k)
+          for (std::size_t j = 0; j < n; ++j) std::swap(a[k + j * n], a[pivot + j * n]);
+        for (std::size_t i = k + 1; i < n; ++i) a[i + k * n] /= a[k + k * n];
+      }
+      for (std::size_t j = k + 1; j < n; ++j)
+        for (std::size_t i = k + 1; i < n; ++i) a[i + j * n] -= a[i + k * n] * a[k + j * n];
+    }
+  }
+
+  // Solves in place: b := A^-1 b.
+  void solve(double* b) const {
+    const std::size_t n = n_;
+    const double* a = lu_.data();
+    for (std::size_t k = 0; k < n; ++k) std::swap(b[k], b[pivots_[k]]);
+    for (std::size_t k = 0; k < n; ++k)  // L, unit diagonal
+      for (std::size_t i = k + 1; i < n; ++i) b[i] -= b[k] * a[i + k * n];
+    for (std::size_t k = n; k-- > 0;) {  // U
+      b[k] /= a[k + k * n];
+      for (std::size_t i = 0; i < k; ++i) b[i] -= b[k] * a[i + k * n];
+    }
+  }
+
+ private:
+  std::vector<double> lu_;
+  std::vector<std::size_t> pivots_;
+  std::size_t n_ = 0;
+};
+
+}  // namespace frictionlab
