@@ -80,6 +80,28 @@ class StateValues {
   std::vector<double> heap_;
 };
 
+// Large blocks come from the kernel already backed by memory (one call, not
+// a page fault per 4 KiB page as the rows are first written: on the
+// development VM each fault cost about 10 us, and a Figure 3 run's trajectory
+// rows faulted 1200 pages, more than its simulation took). Smaller blocks and
+// other systems: the standard allocator.
+void* allocate_prefaulted(std::size_t bytes);
+void deallocate_prefaulted(void* block, std::size_t bytes);
+
+template <class T>
+struct PrefaultedAllocator {
+  using value_type = T;
+  PrefaultedAllocator() = default;
+  template <class U>
+  PrefaultedAllocator(const PrefaultedAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_prefaulted(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { deallocate_prefaulted(p, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const PrefaultedAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const PrefaultedAllocator<U>&) const { return false; }
+};
+
 // Keeps every sample and event in memory, in a form tests and writers can read.
 class TrajectoryRecorder : public Observer {
  public:
@@ -99,7 +121,7 @@ class TrajectoryRecorder : public Observer {
     FrictionMode mode;
     double friction_N;
   };
-  std::vector<Row> rows;
+  std::vector<Row, PrefaultedAllocator<Row>> rows;
   std::vector<ModeEvent> events;
   StateLayout layout;  // what the state columns are, from begin()
 

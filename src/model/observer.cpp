@@ -1,6 +1,25 @@
 #include "frictionlab/observer.hpp"
 
 #include <cmath>
+#include <mutex>
+#include <new>
+#include <utility>
+
+// Under AddressSanitizer every block comes from operator new, which it guards.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FRICTIONLAB_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define FRICTIONLAB_ASAN 1
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+#if defined(__linux__) && !defined(FRICTIONLAB_ASAN)
+#define FRICTIONLAB_PREFAULT 1
+#endif
 
 
 namespace frictionlab {
@@ -12,6 +31,72 @@ const char* to_string(FrictionMode mode) {
     case FrictionMode::slip_backward: return "slip_backward";
   }
   return "unknown";
+}
+
+#if defined(FRICTIONLAB_PREFAULT) && defined(MAP_POPULATE)
+namespace {
+
+constexpr std::size_t kPrefaultedFrom = 128 * 1024;         // bytes; glibc maps blocks this large itself
+constexpr std::size_t kHeader = 64;  // in front of each mapped block: its mapped size (keeps the alignment)
+constexpr std::size_t kKeptAtMost = std::size_t{256} << 20;  // bytes of freed blocks kept for reuse
+
+// Freed large blocks, kept for the next run's trajectory: a sweep or a
+// benchmark allocates the same sizes run after run, and a block that is
+// reused faults nothing.
+struct KeptBlocks {
+  std::mutex mutex;
+  std::vector<std::pair<void*, std::size_t>> blocks;
+  std::size_t bytes = 0;
+};
+KeptBlocks& kept() {
+  static KeptBlocks* blocks = new KeptBlocks;  // never destroyed: blocks may be freed during exit
+  return *blocks;
+}
+
+}  // namespace
+#endif
+
+void* allocate_prefaulted(std::size_t bytes) {
+#if defined(FRICTIONLAB_PREFAULT) && defined(MAP_POPULATE)
+  if (bytes >= kPrefaultedFrom) {
+    {
+      KeptBlocks& k = kept();
+      std::lock_guard<std::mutex> lock(k.mutex);
+      for (auto it = k.blocks.begin(); it != k.blocks.end(); ++it) {
+        if (it->second < bytes || it->second > 2 * bytes) continue;
+        void* block = it->first;
+        k.bytes -= it->second + kHeader;
+        k.blocks.erase(it);
+        // The block keeps its size in front of the caller's bytes.
+        return block;
+      }
+    }
+    const std::size_t mapped = bytes + kHeader;
+    void* block = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    if (block == MAP_FAILED) throw std::bad_alloc();
+    *static_cast<std::size_t*>(block) = mapped;
+    return static_cast<char*>(block) + kHeader;
+  }
+#endif
+  return ::operator new(bytes);
+}
+
+void deallocate_prefaulted(void* block, std::size_t bytes) {
+#if defined(FRICTIONLAB_PREFAULT) && defined(MAP_POPULATE)
+  if (bytes >= kPrefaultedFrom) {
+    KeptBlocks& k = kept();
+    std::lock_guard<std::mutex> lock(k.mutex);
+    const std::size_t mapped = *reinterpret_cast<std::size_t*>(static_cast<char*>(block) - kHeader);
+    if (k.bytes + mapped <= kKeptAtMost) {
+      k.blocks.emplace_back(block, mapped - kHeader);
+      k.bytes += mapped;
+    } else {
+      munmap(static_cast<char*>(block) - kHeader, mapped);
+    }
+    return;
+  }
+#endif
+  ::operator delete(block);
 }
 
 std::vector<double> output_grid(double t_end_s, double dt_out_s) {
