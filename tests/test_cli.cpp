@@ -211,7 +211,8 @@ TEST(Cli, SweepRejectsBadInputBeforeAnyWork) {
   const std::string out = temp("sweep.csv");
   for (const char* args : {"--methods borello-fixed,karnopp", "--masses 1,-1", "--bulk-moduli 0", "--rtols 2",
                            "--set jack_mass_kg=-3", "--jobs 0", "--frobnicate 1", "--jobs 100000", "--jobs 2.7",
-                           "--repeats 1e300", "--methods karnopp-fixed --karnopp-band -1"}) {
+                           "--repeats 1e300", "--repeat-budget-s -1", "--repeat-budget-s nan",
+                           "--methods karnopp-fixed --karnopp-band -1"}) {
     const Outcome o = frictionlab(std::string("sweep ") + args + " --out " + out);
     EXPECT_EQ(o.exit_code, 2) << args;
     EXPECT_EQ(line_count(o.stderr_text), 1) << args << ": " << o.stderr_text;

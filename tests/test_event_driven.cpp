@@ -118,6 +118,30 @@ TEST(EventDriven, ChatteringStopsWithAClearError) {
   }
 }
 
+// With an integral gain the actuator hunts: it limit-cycles through
+// stick-slip with events spaced by the loop's own time scale. A guard set
+// tighter than that stops it, and says it saw hunting, not a Zeno point.
+TEST(EventDriven, TheChatteringGuardTellsHuntingFromAZenoPoint) {
+  ActuatorParameters p;
+  p.integral_gain_A_per_m_s = 200.0;
+  p.t_end_s = 20.0;
+  const Actuator hunting(p, JackModel::second_order);
+  StrategySettings s = tolerances(1e-8);
+  s.max_events = 20;
+  s.event_window_s = 10.0;
+  for (const char* method : {"event-cvode", "event-ida"}) {
+    try {
+      run(*make_strategy(method, s), hunting, 1e-2);
+      ADD_FAILURE() << method << ": expected the chattering guard";
+    } catch (const SolverError& e) {
+      EXPECT_EQ(e.kind(), SolverError::Kind::chattering);
+      const std::string text = e.what();
+      EXPECT_NE(text.find("hunting: the events keep a spacing of about"), std::string::npos) << text;
+      EXPECT_EQ(text.find("Zeno point"), std::string::npos) << text;
+    }
+  }
+}
+
 TEST(EventDriven, ASolverFailureNamesTheFlagAndTheTime) {
   StrategySettings s = tolerances(1e-8);
   s.max_steps = 10;

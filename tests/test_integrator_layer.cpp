@@ -162,6 +162,12 @@ TEST(IntegratorLayer, ARegionModelWithItsOwnRootFunctionBouncesWhenTheClosedForm
       const std::string text = e.what();
       const double at = std::stod(text.substr(text.find("t = ") + 4));
       EXPECT_NEAR(at, zeno, 1e-3) << text;
+      // It says it saw a Zeno point, and where the bounces accumulate.
+      const std::size_t said = text.find("a Zeno point: the event spacing collapsed");
+      ASSERT_NE(said, std::string::npos) << text;
+      const std::size_t on = text.find("converging on t = ", said);
+      ASSERT_NE(on, std::string::npos) << text;
+      EXPECT_NEAR(std::stod(text.substr(on + 18)), zeno, 1e-3) << text;
     }
   }
 }

@@ -22,9 +22,40 @@ class ChatterGuard {
       std::ostringstream s;
       s.precision(9);
       s << "chattering/Zeno: more than " << max_ << " events within " << window_ << " s, at t = " << t
-        << " s entering " << entering << " (raise --max-events or --event-window-s to allow it)";
+        << " s entering " << entering << "; " << diagnosis() << " (raise --max-events or --event-window-s to allow it)";
       throw SolverError(s.str(), SolverError::Kind::chattering);
     }
+  }
+
+  // Which of the two it saw, from the spacing of the events in the window: a
+  // numerical Zeno loop has its spacing collapse (each interval a fraction of
+  // the one before, towards an accumulation point); genuine hunting, a limit
+  // cycle through stick-slip, keeps a spacing set by the physics.
+  std::string diagnosis() const {
+    std::vector<double> gaps;
+    for (std::size_t i = 1; i < times_.size(); ++i) gaps.push_back(times_[i] - times_[i - 1]);
+    std::ostringstream s;
+    s.precision(3);
+    if (gaps.size() < 2) return "too few events to tell hunting from a Zeno point";
+    const std::size_t quarter = std::max<std::size_t>(1, gaps.size() / 4);
+    double early = 0.0, late = 0.0;
+    for (std::size_t i = 0; i < quarter; ++i) early += gaps[i], late += gaps[gaps.size() - 1 - i];
+    if (late < 0.1 * early) {
+      const double last = gaps.back(), before = gaps[gaps.size() - 2];
+      s << "a Zeno point: the event spacing collapsed from " << early / quarter << " s to " << late / quarter << " s";
+      // Where they accumulate: the geometric series of the last two gaps, or,
+      // once the gaps are down to round-off, where the events pile up.
+      const double ratio = before > 0.0 ? last / before : 1.0;
+      s.precision(9);
+      s << ", converging on t = " << (ratio < 1.0 ? times_.back() + last * ratio / (1.0 - ratio) : times_.back())
+        << " s";
+      return s.str();
+    }
+    std::vector<double> sorted = gaps;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    s << "hunting: the events keep a spacing of about " << sorted[sorted.size() / 2]
+      << " s (median), a sustained switching of the physics, not a numerical Zeno loop";
+    return s.str();
   }
 
  private:
