@@ -139,13 +139,16 @@ if(FRICTIONLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# A libFuzzer target over a run's options, parameters and config files (clang
-# only): configure a separate build with CXX=clang++ -DFRICTIONLAB_FUZZ=ON.
+# libFuzzer targets (clang only; configure a separate build with
+# CXX=clang++ -DFRICTIONLAB_FUZZ=ON): a run's options, parameters and config
+# files; parameter sets at the edges of their ranges through every method.
 option(FRICTIONLAB_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 if(FRICTIONLAB_FUZZ)
   target_compile_options(frictionlab PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  add_executable(fuzz_run_options fuzz/fuzz_run_options.cpp)
-  target_compile_options(fuzz_run_options PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_run_options PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_run_options PRIVATE frictionlab)
+  foreach(target fuzz_run_options fuzz_parameter_edges)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${target} PRIVATE frictionlab)
+  endforeach()
 endif()

@@ -142,6 +142,64 @@ TEST(EventDriven, TheChatteringGuardTellsHuntingFromAZenoPoint) {
   }
 }
 
+// Found by fuzzing parameter edges: with gains of 1e300 the current limit is
+// crossed again and again within a step, and each kink restarts the solver
+// (which resets its per-interval step count): the run never ended. Kinks now
+// count in the chattering guard, which says it saw a numerical chatter.
+TEST(EventDriven, AKinkCrossedAtAZenoRateStopsAsNumericalChatterInsteadOfHanging) {
+  ActuatorParameters p;
+  p.command_step_m = 1e-300;
+  p.command_time_s = 0.0;
+  p.amplifier_gain_A_per_m = 1e300;
+  p.integral_gain_A_per_m_s = 1e300;
+  p.t_end_s = 0.01;
+  const Actuator a(p, JackModel::second_order);
+  for (const char* method : {"lugre-cvode", "event-cvode"}) {
+    try {
+      run(*make_strategy(method, tolerances(1e-3)), a, 1e-3);
+    } catch (const SolverError& e) {
+      EXPECT_EQ(e.kind(), SolverError::Kind::chattering) << method << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("a numerical chatter"), std::string::npos) << method << ": " << e.what();
+    }
+  }
+}
+
+// Found by fuzzing: SUNDIALS sets its linear solver's counters at its first
+// solve, so a run that ended before any step reported whatever the memory
+// held (under AddressSanitizer, 0xbebebebe...).
+TEST(EventDriven, ARunThatEndsBeforeItsFirstStepReportsNoWork) {
+  ActuatorParameters p;
+  p.t_end_s = 1e-13;  // within the loop's round-off of its start: no step is taken
+  const Actuator a(p, JackModel::second_order);
+  for (const char* method : {"event-cvode", "event-ida", "event-arkode"}) {
+    const auto r = run(*make_strategy(method, tolerances(1e-8)), a, 1e-13);
+    const SolverStats& s = r.result.stats;
+    EXPECT_EQ(s.steps, 0) << method;
+    // IDA's consistent initial conditions are real work (a Newton solve); nothing else is.
+    for (long count : {s.rhs_evals, s.rhs_evals_jacobian, s.jacobian_evals, s.nonlinear_iterations, s.root_evals,
+                       s.error_test_failures})
+      EXPECT_TRUE(count >= 0 && count < 100) << method << ": " << count;
+    if (std::string(method) != "event-ida") EXPECT_EQ(s.jacobian_evals + s.rhs_evals_jacobian, 0) << method;
+  }
+}
+
+// An event-driven run's internal steps are bounded over the whole run, not
+// only between two outputs: --max-work-steps stops it, naming the limit.
+TEST(EventDriven, AnAdaptiveRunStopsAtTheTotalWorkLimit) {
+  StrategySettings s = tolerances(1e-10);
+  s.max_work_steps = 100;
+  const Actuator a(ActuatorParameters{}, JackModel::second_order);
+  for (const char* method : {"event-cvode", "event-ida", "regularized-cvode"}) {
+    try {
+      run(*make_strategy(method, s), a, 1e-3);
+      ADD_FAILURE() << method << ": expected the work limit";
+    } catch (const SolverError& e) {
+      EXPECT_NE(std::string(e.what()).find("more than --max-work-steps = 100 internal steps"), std::string::npos)
+          << method << ": " << e.what();
+    }
+  }
+}
+
 TEST(EventDriven, ASolverFailureNamesTheFlagAndTheTime) {
   StrategySettings s = tolerances(1e-8);
   s.max_steps = 10;

@@ -57,8 +57,11 @@ struct StrategySettings {
   double event_window_s = 1e-3;
   // Event-driven methods: internal steps allowed between two outputs or events.
   long max_steps = 200000;
-  // Fixed-step methods: a run needing more steps than this is refused before
-  // it starts (1e9 steps is about 30 s of the paper's scheme, 5 min of Kikuuwe's).
+  // Steps over the whole run. Fixed-step methods: a run needing more is
+  // refused before it starts (1e9 steps is about 30 s of the paper's scheme,
+  // 5 min of Kikuuwe's). Event-driven methods: a run that takes more internal
+  // steps stops with a failure (max_steps bounds them between two outputs or
+  // events only, and a restart resets that count).
   double max_work_steps = 1e9;
   // event-ida: the system's analytic iteration matrix where it has one (false:
   // SUNDIALS' difference quotients throughout).

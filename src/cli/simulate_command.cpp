@@ -33,7 +33,7 @@ void add_simulate_command(CLI::App& root, int& status) {
   c.setting("dt_out", "SECONDS", "output grid spacing (0 = every step); the grid always includes t_end_s", "1e-4");
   c.setting("scenario", "NAME", "actuator inputs from a named scenario (below), applied first");
   c.setting("max_output_rows", "N", "refuse a run whose output grid has more rows (about 150 bytes each)", "1e7");
-  c.setting("max_work_steps", "N", "fixed-step methods: refuse a run needing more steps", "1e9");
+  c.setting("max_work_steps", "N", "steps over the run: a fixed-step run needing more is refused, an adaptive one taking more stops", "1e9");
   c.setting("config", "FILE", "TOML file of NAME = VALUE lines, applied before --set");
   auto dq = std::make_shared<bool>(false);
   c.flag("--dq-jacobian", *dq, "event-ida: difference-quotient Jacobian instead of the analytic one");

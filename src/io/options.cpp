@@ -81,7 +81,7 @@ std::vector<std::string> unused_settings(const RunOptions& settings, const std::
   for (const auto& [name, value] : settings) {
     const bool adaptive_only = name == "rtol" || name == "atol" || name == "max_events" || name == "event_window_s" ||
                                name == "max_steps";
-    const bool fixed_only = name == "step_s" || name == "max_work_steps";
+    const bool fixed_only = name == "step_s";
     if ((fixed && adaptive_only) || (!fixed && fixed_only))
       warnings.push_back(option_name(name) + " = " + value + " has no effect: " + method + " is " +
                          (fixed ? "a fixed-step method" : "an adaptive method"));

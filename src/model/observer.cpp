@@ -96,6 +96,7 @@ void deallocate_prefaulted(void* block, std::size_t bytes) {
     return;
   }
 #endif
+  static_cast<void>(bytes);
   ::operator delete(block);
 }
 

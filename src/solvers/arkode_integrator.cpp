@@ -83,6 +83,7 @@ class ArkodeIntegrator : public SundialsIntegrator {
 
   Stop step(double next_output, double& t_reached) override {
     const int flag = ARKStepEvolve(memory(), next_output, y_, &t_, ARK_ONE_STEP);
+    counted_ = true;
     throw_callback_error("ARKStepEvolve", t_);
     check(flag, "ARKStepEvolve", Package::arkode, t_, &data_.solver_message);
     t_reached = t_;

@@ -72,6 +72,7 @@ class CvodeIntegrator : public SundialsIntegrator {
   Stop step(double next_output, double& t_reached) override {
     new_polynomial();
     const int flag = CVode(memory_.get(), next_output, y_, &t_, CV_ONE_STEP);
+    counted_ = true;
     throw_callback_error("CVode", t_);
     check(flag, "CVode", Package::cvode, t_, &data_.solver_message);
     t_reached = t_;

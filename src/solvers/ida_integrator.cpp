@@ -121,6 +121,7 @@ class IdaIntegrator : public SundialsIntegrator {
     check(IDASetStopTime(mem, stop_time), "IDASetStopTime", Package::ida, t);
     // Algebraic unknowns and y' from the differential ones: the right limit of the event.
     const double first_output = t + std::min(stop_time - t, 1e-4);
+    counted_ = true;  // IDACalcIC solves (and sets the linear solver's counters) even when it fails
     check(IDACalcIC(mem, IDA_YA_YDP_INIT, first_output), "IDACalcIC", Package::ida, t, &data_.solver_message);
     throw_callback_error("IDA", t);
     check(IDAGetConsistentIC(mem, yy_, yp_), "IDAGetConsistentIC", Package::ida, t);
@@ -132,6 +133,7 @@ class IdaIntegrator : public SundialsIntegrator {
   Stop step(double next_output, double& t_reached) override {
     new_polynomial();
     const int flag = IDASolve(memory_.get(), next_output, &t_, yy_, yp_, IDA_ONE_STEP);
+    counted_ = true;
     throw_callback_error("IDASolve", t_);
     check(flag, "IDASolve", Package::ida, t_, &data_.solver_message);
     t_reached = t_;

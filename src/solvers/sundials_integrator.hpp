@@ -143,8 +143,13 @@ class SundialsIntegrator : public Integrator {
 
   SundialsCounts current_counts() const {
     SundialsCounts c;
-    for (const PackageCalls::Counter& counter : calls_.counters)
-      sundials::check(counter.get(memory(), &(c.*counter.field)), counter.name, calls_.package, t_);
+    // The linear solver's counters are only set by the package's first solve
+    // after a (re)initialisation: before it they hold stale or uninitialised
+    // values (found by fuzzing: a run that ended before its first step
+    // reported garbage). Nothing was done since then, so nothing is counted.
+    if (counted_)
+      for (const PackageCalls::Counter& counter : calls_.counters)
+        sundials::check(counter.get(memory(), &(c.*counter.field)), counter.name, calls_.package, t_);
     c.rhs_evals_jacobian += uncounted_jacobian_evals();
     return c;
   }
@@ -158,7 +163,10 @@ class SundialsIntegrator : public Integrator {
   }
 
   // Before a re-initialisation, which zeroes SUNDIALS' own counters.
-  void carry_counters() { add(total_, current_counts()); }
+  void carry_counters() {
+    add(total_, current_counts());
+    counted_ = false;
+  }
 
   void throw_callback_error(const char* solver, double t) {
     if (data_.error.empty()) return;
@@ -174,6 +182,7 @@ class SundialsIntegrator : public Integrator {
   std::vector<int> directions_;
   double t_ = 0.0;
   bool initialised_ = false;
+  bool counted_ = false;  // the package has solved since its last (re)initialisation
 
  private:
   static void add(SolverStats& s, const SundialsCounts& c) {

@@ -15,9 +15,11 @@ namespace {
 class ChatterGuard {
  public:
   ChatterGuard(long max_events, double window_s) : max_(max_events), window_(window_s) {}
-  void note(double t, const std::string& entering) {
+  // steps: the integrator's steps since the previous event.
+  void note(double t, const std::string& entering, long steps) {
     times_.push_back(t);
-    while (!times_.empty() && times_.front() < t - window_) times_.pop_front();
+    steps_.push_back(steps);
+    while (!times_.empty() && times_.front() < t - window_) times_.pop_front(), steps_.pop_front();
     if (static_cast<long>(times_.size()) > max_) {
       std::ostringstream s;
       s.precision(9);
@@ -27,10 +29,12 @@ class ChatterGuard {
     }
   }
 
-  // Which of the two it saw, from the spacing of the events in the window: a
-  // numerical Zeno loop has its spacing collapse (each interval a fraction of
-  // the one before, towards an accumulation point); genuine hunting, a limit
-  // cycle through stick-slip, keeps a spacing set by the physics.
+  // Which it saw, from the events in the window: a Zeno point has their
+  // spacing collapse (each interval a fraction of the one before, towards an
+  // accumulation point); a numerical chatter has them come within a step or
+  // two of each other, so the integration makes no progress between them;
+  // genuine hunting, a limit cycle through stick-slip, integrates the motion
+  // between events (many steps) with a spacing set by the physics.
   std::string diagnosis() const {
     std::vector<double> gaps;
     for (std::size_t i = 1; i < times_.size(); ++i) gaps.push_back(times_[i] - times_[i - 1]);
@@ -51,10 +55,19 @@ class ChatterGuard {
         << " s";
       return s.str();
     }
-    std::vector<double> sorted = gaps;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-    s << "hunting: the events keep a spacing of about " << sorted[sorted.size() / 2]
-      << " s (median), a sustained switching of the physics, not a numerical Zeno loop";
+    auto median = [](std::vector<double> values) {
+      std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+      return values[values.size() / 2];
+    };
+    const double spacing = median(gaps);
+    const double steps = median(std::vector<double>(steps_.begin() + 1, steps_.end()));
+    if (steps <= 2.0) {
+      s << "a numerical chatter: the events come " << steps << " integrator steps apart (median), about " << spacing
+        << " s, so the solution makes no progress between them";
+      return s.str();
+    }
+    s << "hunting: the events keep a spacing of about " << spacing << " s, " << steps
+      << " integrator steps apart (medians), a sustained switching of the physics, not a numerical Zeno loop";
     return s.str();
   }
 
@@ -62,6 +75,7 @@ class ChatterGuard {
   long max_;
   double window_;
   std::deque<double> times_;
+  std::deque<long> steps_;
 };
 
 // What the integrator sees of the problem: everything as it is, except that
@@ -162,7 +176,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
   observer.begin(layout);
   RunResult result;
   ChatterGuard chatter(settings.max_events, settings.event_window_s);
-  long restarts = 0, loop_root_evals = 0, steps_without_output = 0;
+  long restarts = 0, loop_root_evals = 0, steps_without_output = 0, total_steps = 0, steps_since_event = 0;
 
   auto true_guards = [&](double at_t, const double* state, std::vector<double>& out) {
     out.resize(problem.root_count());
@@ -209,6 +223,16 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     const double next_wanted = every_step || ahead >= wanted.size() ? stop_time : std::min(wanted[ahead], stop_time);
     const Integrator::Stop stop = integrator->step(next_wanted, t_step);
     if (++steps_without_output > settings.max_steps) throw integrator->too_much_work(settings.max_steps, t_step);
+    // The whole run's work is bounded too: restarts (a kink crossed again and
+    // again) reset the count above.
+    ++steps_since_event;
+    if (static_cast<double>(++total_steps) > settings.max_work_steps) {
+      std::ostringstream s;
+      s.precision(9);
+      s << "more than --max-work-steps = " << settings.max_work_steps << " internal steps over the run, at t = "
+        << t_step << " s (" << restarts << " restarts so far; raise --max-work-steps to allow it)";
+      throw SolverError(s.str());
+    }
     {
       // The samples this step will take: the grid's points in it and the midpoint guard read.
       std::size_t samples = any_directed ? 1 : 0;
@@ -305,7 +329,10 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
       observer.on_event(jump.event);
       ++result.stats.events;
     }
-    if (jump.configuration_changed) chatter.note(t, problem.configuration_name());
+    // Every guard that fires counts, kinks included: a kink crossed at a Zeno
+    // rate stalls a run as surely as a mode that chatters.
+    chatter.note(t, problem.configuration_name(), steps_since_event);
+    steps_since_event = 0;
     if (!at_stop_time()) {
       restart();
       ++restarts;

@@ -41,7 +41,7 @@ class HybridProblem : public IntegrableProblem {
   virtual int guard_priority(std::size_t guard) const = 0;
 
   struct Jump {
-    bool configuration_changed;  // counts towards the chattering guard
+    bool configuration_changed;  // a mode or a stop changed (a kink changes neither)
     bool logged;                 // a mode change observers see
     ModeEvent event;
   };
