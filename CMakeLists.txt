@@ -58,6 +58,7 @@ add_library(frictionlab
   src/harness/scenario_runs.cpp
   src/harness/sweep_metrics.cpp
   src/harness/sweep_config.cpp
+  src/harness/sweep_journal.cpp
   src/harness/reference_cache.cpp
   src/harness/environment.cpp
 )

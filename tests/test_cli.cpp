@@ -315,8 +315,69 @@ TEST(Cli, ASignalRemovesTheTemporariesOfAnInterruptedRun) {
   ASSERT_NE(fgets(buffer, sizeof buffer, pipe), nullptr);
   pclose(pipe);
   EXPECT_EQ(std::string(buffer), "143\n") << "terminated by SIGTERM";
+  // Only the journal of finished rows stays, for --resume; no temporary.
   for (const auto& entry : std::filesystem::directory_iterator(dir))
-    ADD_FAILURE() << "left behind: " << entry.path();
+    if (entry.path().filename() != "s.csv.partial") ADD_FAILURE() << "left behind: " << entry.path();
+}
+
+namespace {
+// A sweep's CSV without its wall-time columns, which differ from run to run.
+std::string rows_without_wall_times(const std::string& path) {
+  std::ifstream in(path);
+  std::string header, line, out;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  for (std::string row; std::getline(in, row);) {
+    // Split at commas outside quotes.
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (char c : row) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) fields.emplace_back();
+      else fields.back() += c;
+    }
+    for (std::size_t i = 0; i < fields.size() && i < names.size(); ++i)
+      if (names[i] != "wall_s" && names[i] != "wall_runs") out += fields[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOne) {
+  const std::string dir = temp("resume_dir");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string sweep = std::string(FRICTIONLAB_CLI) +
+                            " sweep --systems oscillator --methods borello-fixed,event-cvode --steps 1e-5,1e-6,1e-7,1e-8"
+                            " --rtols 1e-6,1e-8 --masses 1,10 --repeats 1 --jobs 1";
+  ASSERT_EQ(std::system((sweep + " --out " + dir + "/full.csv 2>/dev/null").c_str()), 0);
+  // Interrupted once the journal holds its first row (the costliest case runs first).
+  const std::string journal = dir + "/cut.csv.partial";
+  const std::string interrupted = "(" + sweep + " --out " + dir + "/cut.csv 2>/dev/null & pid=$!;"
+                                  " while [ \"$(wc -l < " + journal + " 2>/dev/null || echo 0)\" -lt 2 ]; do sleep 0.02; done;"
+                                  " kill -INT $pid; wait $pid; echo $?)";
+  FILE* pipe = popen(interrupted.c_str(), "r");
+  char buffer[64] = {};
+  ASSERT_NE(fgets(buffer, sizeof buffer, pipe), nullptr);
+  pclose(pipe);
+  ASSERT_EQ(std::string(buffer), "130\n") << "interrupted by SIGINT";
+  ASSERT_TRUE(exists(journal));
+  EXPECT_FALSE(exists(dir + "/cut.csv"));
+
+  // A journal of another sweep is refused.
+  Outcome o = frictionlab("sweep --systems oscillator --methods borello-fixed --steps 1e-5 --masses 1 --repeats 1"
+                          " --jobs 1 --resume --out " + dir + "/cut.csv");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("is the journal of another sweep"), std::string::npos) << o.stderr_text;
+  ASSERT_TRUE(exists(journal));
+
+  ASSERT_EQ(std::system((sweep + " --resume --out " + dir + "/cut.csv 2>/dev/null").c_str()), 0);
+  EXPECT_FALSE(exists(journal)) << "removed once the outputs are written";
+  const std::string full = rows_without_wall_times(dir + "/full.csv");
+  EXPECT_EQ(std::count(full.begin(), full.end(), '\n'), 12);
+  EXPECT_EQ(rows_without_wall_times(dir + "/cut.csv"), full);
 }
 
 TEST(Cli, EmptyAxesAndBadFigure3MethodsAreRefusedBeforeAnythingIsCreated) {

@@ -49,6 +49,10 @@ struct SweepConfig {
   double max_work_steps = StrategySettings{}.max_work_steps;  // per fixed-step case
   int jobs = 1;
   std::string cache_dir;            // reference cache on disk; empty: in memory only
+  // Finished rows are appended here as they finish (empty: no journal); with
+  // resume, the rows a journal of the same sweep holds are taken from it.
+  std::string journal_path;
+  bool resume = false;
 };
 
 // The ladder a method climbs under this config.
@@ -102,6 +106,8 @@ struct SweepRow {
   double model_err_linf_m = NAN;  // first-order rows: against the second-order reference
   double wall_s = NAN;
   int wall_runs = 0;  // the runs wall_s is the median of
+  // A row resumed from a sweep journal: its CSV line as written then.
+  std::string journal_line;
   SolverStats stats;
   double stiffness_ratio = NAN;        // |lambda|max / |lambda|min of the slip-mode Jacobian
   double fastest_eigenvalue_per_s = NAN;
@@ -120,6 +126,8 @@ struct SweepResult {
 SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done);
 
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows);
+// One row, as write_sweep_csv writes it (a resumed row's journal line aside).
+void write_sweep_csv_row(std::ostream& out, const SweepRow& row);
 
 // Metrics of a run against a reference on the same output grid.
 struct Metrics {

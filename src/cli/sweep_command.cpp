@@ -6,6 +6,7 @@
 #include <thread>
 #include <optional>
 #include <cmath>
+#include <cstdio>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -20,7 +21,7 @@
 namespace frictionlab::cli {
 namespace {
 
-void run_sweep_command(const SweepConfig& config, const std::string& out_path) {
+void run_sweep_command(SweepConfig config, const std::string& out_path, bool resume) {
   const std::string json_path = out_path.size() > 4 && out_path.substr(out_path.size() - 4) == ".csv"
                                     ? out_path.substr(0, out_path.size() - 4) + ".json"
                                     : out_path + ".json";
@@ -32,6 +33,16 @@ void run_sweep_command(const SweepConfig& config, const std::string& out_path) {
   AtomicFile csv(out_path, "--out");
   AtomicFile json(json_path, "--out");
   require_distinct({&csv, &json});
+  // The journal of finished rows: kept when the sweep is interrupted, removed
+  // once the outputs are written.
+  config.journal_path = out_path + ".partial";
+  config.resume = resume;
+  const bool journal_found = std::filesystem::exists(config.journal_path);
+  if (resume && !journal_found)
+    std::cerr << "sweep: --resume: no journal '" << config.journal_path << "' to resume; running every case\n";
+  if (!resume && journal_found)
+    std::cerr << "sweep: the journal '" << config.journal_path
+              << "' of an interrupted sweep is replaced (the same command with --resume would have continued it)\n";
   const std::size_t total = plan_sweep(config).cases.size();
   Progress progress("sweep", static_cast<long>(total));
   const SweepResult result = run_sweep(config, [&](const SweepRow& row) {
@@ -41,6 +52,7 @@ void run_sweep_command(const SweepConfig& config, const std::string& out_path) {
   write_sweep_csv(csv.stream(), result.rows);
   json.stream() << sweep_json(config, result).dump(2) << "\n";
   commit_all({&csv, &json});  // both or neither
+  std::remove(config.journal_path.c_str());
   long ran = 0, not_applicable = 0, excluded = 0;
   for (const auto& r : result.rows) {
     ran += r.status == RunStatus::ok || r.status == RunStatus::unstable;
@@ -79,13 +91,16 @@ void add_sweep_command(CLI::App& root, int& status) {
   c.parameter_assignments("pin a parameter of either system (repeatable)");
   auto out_path = std::make_shared<std::string>("results/sweep.csv");
   c.text("--out", *out_path, "FILE.csv", "FILE.json is written beside it")->default_str("results/sweep.csv");
+  auto resume = std::make_shared<bool>(false);
+  c.flag("--resume", *resume,
+         "finish an interrupted sweep: the rows FILE.csv.partial holds (written as cases finish) are not run again");
   c.method_parameters();  // each an axis: a comma list of values
   c.app().footer("\n" + methods_help());
-  c.app().callback([command, out_path, &status] {
+  c.app().callback([command, out_path, resume, &status] {
     command->check_unknown();
     const SweepConfig config = sweep_config_from_options(
         command->settings(), command->parameters(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-    run_sweep_command(config, *out_path);
+    run_sweep_command(config, *out_path, *resume);
     status = 0;
   });
 }

@@ -13,7 +13,6 @@
 #include "io/summaries.hpp"
 
 namespace frictionlab {
-namespace {
 
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t hash = 1469598103934665603ULL;
@@ -23,6 +22,9 @@ std::uint64_t fnv1a(const std::string& text) {
   }
   return hash;
 }
+
+namespace {
+
 
 FrictionMode mode_from(const std::string& name) {
   if (name == "slip_forward") return FrictionMode::slip_forward;

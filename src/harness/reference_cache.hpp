@@ -3,6 +3,7 @@
 // memory, and on disk when a folder is given). Thread-safe.
 #pragma once
 
+#include <cstdint>
 #include <future>
 #include <map>
 #include <memory>
@@ -13,6 +14,9 @@
 #include "frictionlab/sweep.hpp"
 
 namespace frictionlab {
+
+// A 64-bit FNV-1a hash: names cache files and fingerprints sweep journals.
+std::uint64_t fnv1a(const std::string& text);
 
 struct Reference {
   std::vector<double> positions;  // on the output grid

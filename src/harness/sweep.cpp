@@ -15,6 +15,7 @@
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "reference_cache.hpp"
+#include "sweep_journal.hpp"
 #include "io/summaries.hpp"
 
 namespace frictionlab {
@@ -275,6 +276,14 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
   const std::vector<SweepCase>& cases = plan.cases;
   ReferenceCache cache(config.reference_rtol, config.cache_dir);
   std::vector<SweepRow> rows(cases.size());
+  // Rows a journal of this sweep already holds (--resume) are not run again.
+  std::vector<char> done(cases.size(), 0);
+  std::unique_ptr<SweepJournal> journal;
+  if (!config.journal_path.empty())
+    journal = std::make_unique<SweepJournal>(config.journal_path, cases, cache, config.resume, rows, done);
+  if (on_done)
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      if (done[i]) on_done(rows[i]);
   const int jobs = static_cast<int>(std::clamp<long>(config.jobs, 1, std::min<long>(kMaxJobs, std::max<std::size_t>(cases.size(), 1))));
   // Runs work(i) for i in order over the jobs, each taking the next index when free.
   auto in_parallel = [jobs](std::size_t count, const std::function<void(std::size_t)>& work) {
@@ -297,7 +306,9 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
     auto want = [&](const RunSpec& spec) {
       if (keys.insert(cache.key_of(spec)).second) references.push_back(spec);
     };
-    for (const SweepCase& c : cases) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      if (done[i]) continue;
+      const SweepCase& c = cases[i];
       want(c.spec);
       if (c.spec.system == SystemKind::actuator && c.spec.model == JackModel::first_order) {
         RunSpec second = c.spec;
@@ -317,16 +328,18 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
   // Then the cases, the costliest first (the longest fixed-step rungs), so
   // that no long case starts last and leaves the other jobs idle; rows stay in
   // case order.
-  std::vector<std::size_t> order(cases.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (!done[i]) order.push_back(i);
   std::vector<double> cost(cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) cost[i] = estimated_cost(cases[i]);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   std::mutex report;
-  in_parallel(cases.size(), [&](std::size_t k) {
+  in_parallel(order.size(), [&](std::size_t k) {
     const std::size_t i = order[k];
     rows[i] = run_sweep_case(cases[i], config, cache);
     std::lock_guard<std::mutex> lock(report);
+    if (journal) journal->append(i, rows[i]);
     if (on_done) on_done(rows[i]);
   });
   return {std::move(rows), std::move(plan.not_applicable),
@@ -339,7 +352,14 @@ void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
          "lost_motion_mean_s,lost_motion_err_s,model_err_linf_m,wall_s,wall_runs,"
          "steps,rhs_evals,rhs_evals_jacobian,jac_evals,root_evals,events,restarts,stiffness_ratio,"
          "fastest_eigenvalue_per_s,explicit_step_bound_s,reference_trust_m\n";
-  auto num = [&](double x) {
+  for (const auto& r : rows) {
+    if (!r.journal_line.empty()) out << r.journal_line << '\n';
+    else write_sweep_csv_row(out, r);
+  }
+}
+
+void write_sweep_csv_row(std::ostream& out, const SweepRow& r) {
+  auto num = [](double x) {
     if (std::isnan(x)) return std::string();
     std::ostringstream s;
     s.precision(10);
@@ -351,23 +371,21 @@ void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
     for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
     return q + "\"";
   };
-  for (const auto& r : rows) {
-    const RunSpec& s = r.sweep_case.spec;
-    const bool ran = r.status == RunStatus::ok || r.status == RunStatus::unstable;
-    auto count = [&](long v) { return ran ? std::to_string(v) : std::string(); };
-    out << system_name(s.system) << ',' << s.scenario << ',' << to_string(s.model) << ',' << s.method << ','
-        << to_string(method_info(s.method).family) << ',' << r.sweep_case.method_setting << ','
-        << num(r.sweep_case.mass_kg) << ',' << num(r.sweep_case.bulk_modulus_Pa) << ','
-        << r.sweep_case.accuracy_setting << ',' << to_string(r.status) << ',' << quoted(r.status_detail) << ',' << num(r.err_linf_m) << ','
-        << num(r.err_rms_m) << ',' << num(r.err_final_m) << ',' << num(r.event_time_err_s) << ','
-        << count(r.events_matched) << ',' << count(r.events_missed) << ',' << count(r.events_spurious) << ','
-        << num(r.static_error_m) << ',' << count(r.stick_slip_transitions) << ',' << count(r.reversals) << ','
-        << num(r.lost_motion_mean_s) << ',' << num(r.lost_motion_err_s) << ',' << num(r.model_err_linf_m) << ',' << num(r.wall_s) << ',' << count(r.wall_runs) << ','
-        << count(r.stats.steps) << ',' << count(r.stats.rhs_evals) << ',' << count(r.stats.rhs_evals_jacobian) << ','
-        << count(r.stats.jacobian_evals) << ',' << count(r.stats.root_evals) << ',' << count(r.stats.events) << ','
-        << count(r.stats.restarts) << ',' << num(r.stiffness_ratio) << ',' << num(r.fastest_eigenvalue_per_s) << ','
-        << num(r.explicit_step_bound_s) << ',' << num(r.reference_trust_m) << '\n';
-  }
+  const RunSpec& s = r.sweep_case.spec;
+  const bool ran = r.status == RunStatus::ok || r.status == RunStatus::unstable;
+  auto count = [&](long v) { return ran ? std::to_string(v) : std::string(); };
+  out << system_name(s.system) << ',' << s.scenario << ',' << to_string(s.model) << ',' << s.method << ','
+      << to_string(method_info(s.method).family) << ',' << r.sweep_case.method_setting << ','
+      << num(r.sweep_case.mass_kg) << ',' << num(r.sweep_case.bulk_modulus_Pa) << ','
+      << r.sweep_case.accuracy_setting << ',' << to_string(r.status) << ',' << quoted(r.status_detail) << ',' << num(r.err_linf_m) << ','
+      << num(r.err_rms_m) << ',' << num(r.err_final_m) << ',' << num(r.event_time_err_s) << ','
+      << count(r.events_matched) << ',' << count(r.events_missed) << ',' << count(r.events_spurious) << ','
+      << num(r.static_error_m) << ',' << count(r.stick_slip_transitions) << ',' << count(r.reversals) << ','
+      << num(r.lost_motion_mean_s) << ',' << num(r.lost_motion_err_s) << ',' << num(r.model_err_linf_m) << ',' << num(r.wall_s) << ',' << count(r.wall_runs) << ','
+      << count(r.stats.steps) << ',' << count(r.stats.rhs_evals) << ',' << count(r.stats.rhs_evals_jacobian) << ','
+      << count(r.stats.jacobian_evals) << ',' << count(r.stats.root_evals) << ',' << count(r.stats.events) << ','
+      << count(r.stats.restarts) << ',' << num(r.stiffness_ratio) << ',' << num(r.fastest_eigenvalue_per_s) << ','
+      << num(r.explicit_step_bound_s) << ',' << num(r.reference_trust_m) << '\n';
 }
 
 nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) {

@@ -1,0 +1,79 @@
+#include "sweep_journal.hpp"
+
+#include <sstream>
+
+#include "frictionlab/parameters.hpp"
+
+namespace frictionlab {
+namespace {
+
+std::string fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache) {
+  std::string identity;
+  for (const SweepCase& c : cases)
+    identity += cache.key_of(c.spec) + '|' + c.spec.method + '|' + c.method_setting + '|' + c.accuracy_setting + '\n';
+  std::ostringstream s;
+  s << "frictionlab sweep journal " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
+  return s.str();
+}
+
+// The status column of a row's CSV line: the tenth field (none before it is
+// quoted or holds a comma).
+bool status_of(const std::string& line, RunStatus& status) {
+  std::size_t at = 0;
+  for (int field = 0; field < 9; ++field) {
+    at = line.find(',', at);
+    if (at == std::string::npos) return false;
+    ++at;
+  }
+  const std::string text = line.substr(at, line.find(',', at) - at);
+  for (RunStatus s : {RunStatus::ok, RunStatus::unstable, RunStatus::chattering, RunStatus::solver_failure,
+                      RunStatus::reference_failure, RunStatus::not_applicable})
+    if (text == to_string(s)) return status = s, true;
+  return false;
+}
+
+}  // namespace
+
+SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>& cases, const ReferenceCache& cache,
+                           bool resume, std::vector<SweepRow>& rows, std::vector<char>& done)
+    : path_(path) {
+  const std::string header = fingerprint(cases, cache);
+  bool appending = false;
+  if (resume) {
+    std::ifstream in(path);
+    std::string first;
+    if (in && std::getline(in, first)) {
+      if (first != header)
+        throw InputError("--resume: '" + path + "' is the journal of another sweep (other cases or settings: '" +
+                         first + "', this one is '" + header + "'); run without --resume to start again");
+      // A line cut short by the interruption (the last one) does not parse and is run again.
+      for (std::string line; std::getline(in, line);) {
+        const std::size_t tab = line.find('\t');
+        if (tab == std::string::npos || tab == 0) continue;
+        char* end = nullptr;
+        const unsigned long index = std::strtoul(line.c_str(), &end, 10);
+        RunStatus status;
+        if (end != line.c_str() + tab || index >= cases.size() || done[index] ||
+            !status_of(line.substr(tab + 1), status))
+          continue;
+        rows[index].sweep_case = cases[index];
+        rows[index].status = status;
+        rows[index].journal_line = line.substr(tab + 1);
+        done[index] = 1;
+        ++resumed_;
+      }
+      appending = true;
+    }
+  }
+  out_.open(path, appending ? std::ios::app : std::ios::trunc);
+  if (!out_) throw InputError("sweep journal: cannot write '" + path + "'");
+  if (!appending) out_ << header << '\n' << std::flush;
+}
+
+void SweepJournal::append(std::size_t index, const SweepRow& row) {
+  std::ostringstream line;
+  write_sweep_csv_row(line, row);
+  out_ << index << '\t' << line.str() << std::flush;  // the row's line ends with its newline
+}
+
+}  // namespace frictionlab

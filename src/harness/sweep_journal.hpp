@@ -1,0 +1,37 @@
+// A sweep's journal: each finished row appended, as it finishes, to a file
+// beside the sweep's output (FILE.csv.partial), so that an interrupted sweep
+// (a signal, a crash, a machine taken away) finishes with --resume instead of
+// starting again. The journal names the sweep it belongs to by a fingerprint
+// of its cases (each case's system, parameters, model, method, method
+// parameters and accuracy setting, and the reference settings); a journal of
+// another sweep is refused.
+#pragma once
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "frictionlab/sweep.hpp"
+#include "reference_cache.hpp"
+
+namespace frictionlab {
+
+class SweepJournal {
+ public:
+  // With resume, the rows of a journal of the same sweep at path are read
+  // into rows (journal_line and status set) and marked in done; the journal
+  // is then appended to. Without resume (or without a journal to resume) it
+  // starts afresh.
+  SweepJournal(const std::string& path, const std::vector<SweepCase>& cases, const ReferenceCache& cache, bool resume,
+               std::vector<SweepRow>& rows, std::vector<char>& done);
+  // Appends case index's finished row and flushes (callers serialise calls).
+  void append(std::size_t index, const SweepRow& row);
+  std::size_t resumed() const { return resumed_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  std::size_t resumed_ = 0;
+};
+
+}  // namespace frictionlab
