@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "baselines/bare_actuator.hpp"
+#include "counters.hpp"
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/strategy.hpp"
 
@@ -66,10 +67,7 @@ void library_on_grid(benchmark::State& state, const char* method) {
     stats = strategy->run(actuator, observer).stats;
     benchmark::DoNotOptimize(observer.rows.data());
   }
-  state.counters["steps"] = static_cast<double>(stats.steps);
-  state.counters["rhs_evals"] = static_cast<double>(stats.rhs_evals);
-  state.counters["root_evals"] = static_cast<double>(stats.root_evals);
-  state.counters["events"] = static_cast<double>(stats.events);
+  report_counters(state, stats);
 }
 void BM_EventCvodeOnGrid(benchmark::State& state) { library_on_grid(state, "event-cvode"); }
 void BM_EventIdaOnGrid(benchmark::State& state) { library_on_grid(state, "event-ida"); }

@@ -1,6 +1,7 @@
 // Cost of the event-driven references and of the whole Figure 3 run.
 #include <benchmark/benchmark.h>
 
+#include "counters.hpp"
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/figure3.hpp"
 #include "frictionlab/strategy.hpp"
@@ -31,10 +32,7 @@ void BM_EventDrivenActuator(benchmark::State& state) {
     stats = strategy->run(actuator, observer).stats;
     benchmark::DoNotOptimize(observer.rows.data());
   }
-  state.counters["steps"] = static_cast<double>(stats.steps);
-  state.counters["rhs_evals"] = static_cast<double>(stats.rhs_evals);
-  state.counters["rhs_evals_jacobian"] = static_cast<double>(stats.rhs_evals_jacobian);
-  state.counters["events"] = static_cast<double>(stats.events);
+  report_counters(state, stats);
   // Per simulated second: the run covers t_end_s.
   state.counters["s_per_simulated_s"] = benchmark::Counter(
       p.t_end_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);

@@ -48,6 +48,16 @@ Outcome frictionlab(const std::string& args) {
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 
+// Runs a shell snippet (which starts a command, signals it and echoes its
+// exit status) and returns what it echoed.
+std::string echoed_status(const std::string& shell) {
+  FILE* pipe = popen(shell.c_str(), "r");
+  char buffer[64] = {};
+  const bool read = fgets(buffer, sizeof buffer, pipe) != nullptr;
+  pclose(pipe);
+  return read ? std::string(buffer) : std::string("nothing echoed");
+}
+
 int line_count(const std::string& text) {
   int lines = 0;
   for (char c : text) lines += c == '\n';
@@ -310,11 +320,7 @@ TEST(Cli, ASignalRemovesTheTemporariesOfAnInterruptedRun) {
                               " sweep --systems oscillator --methods borello-fixed --steps 1e-8 --masses 1"
                               " --bulk-moduli inf --repeats 3 --jobs 1 --out " + dir + "/s.csv 2>/dev/null & pid=$!;"
                               " sleep 1; kill -TERM $pid; wait $pid; echo $?)";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[64] = {};
-  ASSERT_NE(fgets(buffer, sizeof buffer, pipe), nullptr);
-  pclose(pipe);
-  EXPECT_EQ(std::string(buffer), "143\n") << "terminated by SIGTERM";
+  EXPECT_EQ(echoed_status(command), "143\n") << "terminated by SIGTERM";
   // Only the journal of finished rows stays, for --resume; no temporary.
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().filename() != "s.csv.partial") ADD_FAILURE() << "left behind: " << entry.path();
@@ -358,11 +364,7 @@ TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOn
   const std::string interrupted = "(" + sweep + " --out " + dir + "/cut.csv 2>/dev/null & pid=$!;"
                                   " while [ \"$(wc -l < " + journal + " 2>/dev/null || echo 0)\" -lt 2 ]; do sleep 0.02; done;"
                                   " kill -INT $pid; wait $pid; echo $?)";
-  FILE* pipe = popen(interrupted.c_str(), "r");
-  char buffer[64] = {};
-  ASSERT_NE(fgets(buffer, sizeof buffer, pipe), nullptr);
-  pclose(pipe);
-  ASSERT_EQ(std::string(buffer), "130\n") << "interrupted by SIGINT";
+  ASSERT_EQ(echoed_status(interrupted), "130\n") << "interrupted by SIGINT";
   ASSERT_TRUE(exists(journal));
   EXPECT_FALSE(exists(dir + "/cut.csv"));
 
