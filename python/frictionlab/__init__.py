@@ -78,10 +78,15 @@ def figure3(**options):
     return Figure3(pd.read_csv(io.StringIO(positions)), pd.read_csv(io.StringIO(traces)), json.loads(summary))
 
 
-def sweep(**options):
-    """The study harness: frictionlab sweep. Returns Sweep(rows, stats); jobs defaults to the CPU count."""
+def sweep(journal=None, resume=False, **options):
+    """The study harness: frictionlab sweep. Returns Sweep(rows, stats); jobs defaults to the CPU count.
+
+    journal: a file each finished row is appended to as it finishes (removed once the sweep is whole);
+    resume: take the rows a journal of the same sweep holds (the command line's FILE.csv.partial) and
+    run only the rest."""
     settings, parameters = _split(options, _core.is_sweep_setting)
-    rows, summary = _core.sweep(settings, parameters, os.cpu_count() or 1)
+    rows, summary = _core.sweep(settings, parameters, os.cpu_count() or 1, "" if journal is None else str(journal),
+                                bool(resume))
     return Sweep(pd.read_csv(io.StringIO(rows), keep_default_na=True), json.loads(summary))
 
 

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <sstream>
 
 #include "frictionlab/options.hpp"
@@ -73,8 +74,11 @@ py::tuple figure3(const RunOptions& settings, const RunOptions& parameters) {
   return py::make_tuple(positions.str(), traces.str(), figure3_json(spec, curves).dump());
 }
 
-py::tuple sweep(const RunOptions& settings, const RunOptions& parameters, int default_jobs) {
-  const SweepConfig config = sweep_config_from_options(settings, parameters, default_jobs);
+py::tuple sweep(const RunOptions& settings, const RunOptions& parameters, int default_jobs, const std::string& journal,
+                bool resume) {
+  SweepConfig config = sweep_config_from_options(settings, parameters, default_jobs);
+  config.journal_path = journal;
+  config.resume = resume;
   SweepResult result;
   {
     py::gil_scoped_release unlocked;
@@ -83,6 +87,7 @@ py::tuple sweep(const RunOptions& settings, const RunOptions& parameters, int de
   std::ostringstream rows;
   rows.precision(17);
   write_sweep_csv(rows, result.rows);
+  if (!journal.empty()) std::remove(journal.c_str());  // the sweep is whole: its journal is done with
   return py::make_tuple(rows.str(), sweep_json(config, result).dump());
 }
 

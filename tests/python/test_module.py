@@ -1,7 +1,9 @@
 """The Python module against the command line: the same runs, names, defaults and errors."""
 import json
 import os
+import signal
 import subprocess
+import time
 
 import numpy as np
 import pandas as pd
@@ -88,6 +90,31 @@ def test_a_sweep_gives_its_rows_as_a_data_frame(tmp_path):
     assert s.stats["cases"] == 2
     with pytest.raises(ValueError, match="--methods"):
         frictionlab.sweep(methods=[])
+
+
+def test_a_sweep_the_command_line_left_interrupted_is_finished_from_python(tmp_path):
+    options = ["--systems", "oscillator", "--methods", "borello-fixed,event-cvode", "--masses", "1,10",
+               "--steps", "1e-5,1e-6,1e-7,1e-8", "--rtols", "1e-6,1e-8", "--repeats", "1", "--jobs", "1"]
+    assert cli("sweep", *options, "--out", str(tmp_path / "full.csv")).returncode == 0
+    cut = tmp_path / "cut.csv"
+    journal = tmp_path / "cut.csv.partial"
+    running = subprocess.Popen([CLI, "sweep", *options, "--out", str(cut)], stderr=subprocess.DEVNULL)
+    while not (journal.exists() and len(journal.read_text().splitlines()) >= 2):
+        time.sleep(0.02)
+    running.send_signal(signal.SIGINT)
+    assert running.wait() == -signal.SIGINT
+    assert journal.exists() and not cut.exists()
+    s = frictionlab.sweep(systems="oscillator", methods=["borello-fixed", "event-cvode"], masses=[1, 10],
+                          steps=[1e-5, 1e-6, 1e-7, 1e-8], rtols=[1e-6, 1e-8], repeats=1, jobs=1,
+                          journal=journal, resume=True)
+    assert not journal.exists()
+    full = pd.read_csv(tmp_path / "full.csv")
+    same = [c for c in full.columns if c not in ("wall_s", "wall_runs")]
+    pd.testing.assert_frame_equal(s.rows[same], full[same])
+    journal.write_text("frictionlab sweep journal 0 1 cases\n")
+    with pytest.raises(ValueError, match="journal of another sweep"):
+        frictionlab.sweep(systems="oscillator", methods=["borello-fixed"], masses=[1], steps=[1e-5], repeats=1,
+                          jobs=1, journal=journal, resume=True)
 
 
 def test_parameters_and_scenarios_are_the_command_lines():
