@@ -367,6 +367,8 @@ TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOn
   ASSERT_EQ(echoed_status(interrupted), "130\n") << "interrupted by SIGINT";
   ASSERT_TRUE(exists(journal));
   EXPECT_FALSE(exists(dir + "/cut.csv"));
+  // As if the interruption had cut the next row short: a line without its newline.
+  std::ofstream(journal, std::ios::app) << "1\tok\toscillator,,second-order,borello-fixed";
 
   // A journal of another sweep is refused.
   Outcome o = frictionlab("sweep --systems oscillator --methods borello-fixed --steps 1e-5 --masses 1 --repeats 1"

@@ -27,7 +27,7 @@ struct BareActuator {
         natural_frequency_rad_s(p.servovalve_natural_frequency_rad_s),
         damping(p.servovalve_damping),
         flow_gain_m2_per_s(p.flow_gain_m2_per_s),
-        pressure_flow_coefficient(pressure_flow_coefficient_of(p)),
+        pressure_flow_coefficient(frictionlab::pressure_flow_coefficient(p)),
         piston_area_m2(p.piston_area_m2),
         mass_kg(p.jack_mass_kg),
         viscous_N_s_per_m(p.viscous_coefficient_N_s_per_m),
@@ -40,8 +40,6 @@ struct BareActuator {
         t_end_s(p.t_end_s),
         scales{p.spool_max_m, p.spool_max_m * p.servovalve_natural_frequency_rad_s, p.stroke_limit_m,
                p.flow_gain_m2_per_s * p.spool_max_m / p.piston_area_m2} {}
-
-  static double pressure_flow_coefficient_of(const ActuatorParameters& p) { return frictionlab::pressure_flow_coefficient(p); }
 
   double unsaturated_current_A(double command_m, const double* y) const {
     return amplifier_gain_A_per_m * (command_m - y[2]);

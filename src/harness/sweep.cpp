@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
-#include <numeric>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -46,6 +46,15 @@ void fill_stiffness(SweepRow& row, const FrictionSystem& system) {
 std::string one_line(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
   return text;
+}
+
+// A first-order (degraded) actuator row is also compared with the
+// second-order jack's response: the spec of that reference, if any.
+std::optional<RunSpec> true_response_of(const RunSpec& spec) {
+  if (spec.system != SystemKind::actuator || spec.model != JackModel::first_order) return std::nullopt;
+  RunSpec second = spec;
+  second.model = JackModel::second_order;
+  return second;
 }
 
 }  // namespace
@@ -241,11 +250,9 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
   row.lost_motion_mean_s = mean_lost_motion_s(tracking);
   row.lost_motion_err_s = lost_motion_error_s(tracking, tracking_of(spec, reference->events));
 
-  if (spec.system == SystemKind::actuator && spec.model == JackModel::first_order) {
-    RunSpec second = spec;
-    second.model = JackModel::second_order;
+  if (const std::optional<RunSpec> second = true_response_of(spec)) {
     try {
-      const auto true_response = cache.get(second);
+      const auto true_response = cache.get(*second);
       row.model_err_linf_m = compare_to_reference(x, {}, true_response->positions, {}).err_linf_m;
     } catch (const std::exception&) {
       // left empty: no second-order reference to compare with
@@ -308,13 +315,8 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
     };
     for (std::size_t i = 0; i < cases.size(); ++i) {
       if (done[i]) continue;
-      const SweepCase& c = cases[i];
-      want(c.spec);
-      if (c.spec.system == SystemKind::actuator && c.spec.model == JackModel::first_order) {
-        RunSpec second = c.spec;
-        second.model = JackModel::second_order;
-        want(second);
-      }
+      want(cases[i].spec);
+      if (const std::optional<RunSpec> second = true_response_of(cases[i].spec)) want(*second);
     }
   }
   in_parallel(references.size(), [&](std::size_t i) {

@@ -117,11 +117,7 @@ void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
       if (key == "repeats") c.repeats = static_cast<int>(count_from("sweep config: repeats", *x, 1, 1000));
       if (key == "jobs") c.jobs = static_cast<int>(count_from("sweep config: jobs", *x, 1, kMaxJobs));
       if (key == "dt_out_s") c.dt_out_s = *x;
-      if (key == "repeat_budget_s") {
-        if (!(*x >= 0.0) || !std::isfinite(*x))
-          throw InputError("sweep config: repeat_budget_s = " + number_text(*x) + " is out of range; allowed: >= 0, finite");
-        c.repeat_budget_s = *x;
-      }
+      if (key == "repeat_budget_s") c.repeat_budget_s = *x;  // range-checked with the other settings
       if (key == "reference_rtol") c.reference_rtol = *x;
     } else if (key == "cache_dir") {
       auto text = node.value<std::string>();

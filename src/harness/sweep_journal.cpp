@@ -1,5 +1,6 @@
 #include "sweep_journal.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 #include "frictionlab/parameters.hpp"
@@ -16,16 +17,7 @@ std::string fingerprint(const std::vector<SweepCase>& cases, const ReferenceCach
   return s.str();
 }
 
-// The status column of a row's CSV line: the tenth field (none before it is
-// quoted or holds a comma).
-bool status_of(const std::string& line, RunStatus& status) {
-  std::size_t at = 0;
-  for (int field = 0; field < 9; ++field) {
-    at = line.find(',', at);
-    if (at == std::string::npos) return false;
-    ++at;
-  }
-  const std::string text = line.substr(at, line.find(',', at) - at);
+bool status_named(const std::string& text, RunStatus& status) {
   for (RunStatus s : {RunStatus::ok, RunStatus::unstable, RunStatus::chattering, RunStatus::solver_failure,
                       RunStatus::reference_failure, RunStatus::not_applicable})
     if (text == to_string(s)) return status = s, true;
@@ -46,23 +38,33 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
       if (first != header)
         throw InputError("--resume: '" + path + "' is the journal of another sweep (other cases or settings: '" +
                          first + "', this one is '" + header + "'); run without --resume to start again");
-      // A line cut short by the interruption (the last one) does not parse and is run again.
+      // Lines "index<TAB>status<TAB>CSV line". A line cut short by the
+      // interruption (the last one, without its newline) is dropped, and cut
+      // off the file so that the rows appended next start on a line of their
+      // own; its case is run again.
+      std::streamoff complete = in.tellg();
       for (std::string line; std::getline(in, line);) {
-        const std::size_t tab = line.find('\t');
-        if (tab == std::string::npos || tab == 0) continue;
+        if (in.eof()) break;
+        complete = in.tellg();
+        const std::size_t tab = line.find('\t'), second_tab = line.find('\t', tab + 1);
+        if (tab == std::string::npos || tab == 0 || second_tab == std::string::npos) continue;
         char* end = nullptr;
         const unsigned long index = std::strtoul(line.c_str(), &end, 10);
         RunStatus status;
         if (end != line.c_str() + tab || index >= cases.size() || done[index] ||
-            !status_of(line.substr(tab + 1), status))
+            !status_named(line.substr(tab + 1, second_tab - tab - 1), status))
           continue;
         rows[index].sweep_case = cases[index];
         rows[index].status = status;
-        rows[index].journal_line = line.substr(tab + 1);
+        rows[index].journal_line = line.substr(second_tab + 1);
         done[index] = 1;
         ++resumed_;
       }
       appending = true;
+      in.close();
+      std::error_code ec;
+      std::filesystem::resize_file(path, static_cast<std::uintmax_t>(complete), ec);
+      if (ec) throw InputError("--resume: cannot trim the journal '" + path + "': " + ec.message());
     }
   }
   out_.open(path, appending ? std::ios::app : std::ios::trunc);
@@ -73,7 +75,7 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
 void SweepJournal::append(std::size_t index, const SweepRow& row) {
   std::ostringstream line;
   write_sweep_csv_row(line, row);
-  out_ << index << '\t' << line.str() << std::flush;  // the row's line ends with its newline
+  out_ << index << '\t' << to_string(row.status) << '\t' << line.str() << std::flush;  // the line ends with its newline
 }
 
 }  // namespace frictionlab

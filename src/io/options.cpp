@@ -190,8 +190,6 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       config.repeats = static_cast<int>(parse_count(option, value, 1, 1000));
     } else if (name == "repeat_budget_s") {
       config.repeat_budget_s = parse_number(option, value);
-      if (!(config.repeat_budget_s >= 0.0) || !std::isfinite(config.repeat_budget_s))
-        throw InputError(option + " = " + value + " is out of range; allowed: >= 0 (0 = run each case once), finite");
     } else if (name == "jobs") {
       config.jobs = static_cast<int>(parse_count(option, value, 1, kMaxJobs));
     } else if (name == "cache") {
@@ -236,6 +234,9 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
   if (has_system(SystemKind::oscillator)) validate(config.oscillator);
   if (!(config.dt_out_s > 0.0) || !std::isfinite(config.dt_out_s))
     throw InputError("dt_out_s = " + number_text(config.dt_out_s) + " is out of range; allowed: > 0, finite");
+  if (!(config.repeat_budget_s >= 0.0) || !std::isfinite(config.repeat_budget_s))
+    throw InputError("repeat_budget_s = " + number_text(config.repeat_budget_s) +
+                     " is out of range; allowed: >= 0 (0 = run each case once), finite");
   if (!(config.reference_rtol > 0.0 && config.reference_rtol <= 1e-6))
     throw InputError("reference_rtol = " + number_text(config.reference_rtol) +
                      " is out of range; allowed: > 0 and <= 1e-6 (a reference must be tighter than the cases)");

@@ -130,7 +130,7 @@ double Actuator::incompressible_orifice_pressure_Pa(double spool, double velocit
   // guarantees it), so bracket the root and close in with Newton steps, falling
   // back to bisection whenever a step would leave the bracket (or the square
   // root has no derivative): exact to round-off in a handful of iterations.
-  auto excess = [&](double pressure) { return flow_m3_per_s(spool, pressure) - demand; };
+  auto excess = [&](double pressure) { return orifice_flow_m3_per_s(spool, pressure) - demand; };
   double low = -p_.supply_pressure_Pa, high = p_.supply_pressure_Pa;
   while (excess(low) < 0.0) low *= 2.0;
   while (excess(high) > 0.0) high *= 2.0;

@@ -233,12 +233,11 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
         << t_step << " s (" << restarts << " restarts so far; raise --max-work-steps to allow it)";
       throw SolverError(s.str());
     }
-    {
-      // The samples this step will take: the grid's points in it and the midpoint guard read.
-      std::size_t samples = any_directed ? 1 : 0;
-      for (std::size_t k = next_output; k < wanted.size() && wanted[k] <= t_step; ++k) ++samples;
-      integrator->expect_samples(samples);
-    }
+    // The samples this step will take: the grid's points in it and the midpoint guard read.
+    integrator->expect_samples(
+        static_cast<std::size_t>(std::upper_bound(wanted.begin() + static_cast<long>(next_output), wanted.end(), t_step) -
+                                 (wanted.begin() + static_cast<long>(next_output))) +
+        (any_directed ? 1 : 0));
 
     // Which guard fires first in this step, if any: an armed guard leaving
     // zero in its firing direction, or a root the integrator located.
