@@ -2,7 +2,11 @@
 // closed-form solution of the Coulomb oscillator.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "frictionlab/observer.hpp"
@@ -10,6 +14,16 @@
 #include "frictionlab/strategy.hpp"
 
 namespace frictionlab::testing {
+
+// A scratch path of the running test, unique per test and per process, so that
+// ctest -j and two runs of the suite on one machine never share a file.
+inline std::string temp(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string tag = std::string(info->test_suite_name()) + "." + info->name();
+  for (char& c : tag)
+    if (c == '/') c = '_';
+  return ::testing::TempDir() + tag + "." + std::to_string(::getpid()) + "." + name;
+}
 
 // Tolerances of the adaptive methods: rtol, and the atol fraction alike.
 inline StrategySettings tolerances(double rtol) {

@@ -13,23 +13,18 @@
 
 #include <nlohmann/json.hpp>
 
-namespace {
+#include "support.hpp"
 
-// Unique per test, so that ctest -j can run the tests side by side.
-std::string temp(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string tag = std::string(info->test_suite_name()) + "." + info->name();
-  for (char& c : tag)
-    if (c == '/') c = '_';
-  return ::testing::TempDir() + tag + "." + name;
-}
+using frictionlab::testing::temp;
+
+namespace {
 
 struct Outcome {
   int exit_code;
   std::string stdout_text, stderr_text;
 };
 
-Outcome frictionlab(const std::string& args) {
+Outcome cli(const std::string& args) {
   const std::string err = temp("stderr.txt");
   const std::string command = std::string(FRICTIONLAB_CLI) + " " + args + " 2>" + err;
   Outcome out{};
@@ -73,7 +68,7 @@ TEST_P(BadInput, ExitsNonZeroWithOneLineNamingTheFieldAndWritesNothing) {
   const std::string out = temp("bad_input.csv"), stats = temp("bad_input.json");
   std::remove(out.c_str());
   std::remove(stats.c_str());
-  const Outcome o = frictionlab(std::string("simulate ") + args + " --out " + out + " --stats " + stats);
+  const Outcome o = cli(std::string("simulate ") + args + " --out " + out + " --stats " + stats);
   EXPECT_NE(o.exit_code, 0);
   EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find(field), std::string::npos) << o.stderr_text;
@@ -131,7 +126,7 @@ TEST(Cli, AnUnsortedCommandTableIsRefusedNamingTheFileAndTheRowAndNothingIsWritt
   const std::string table = temp("unsorted.csv"), out = temp("run.csv");
   std::ofstream(table) << "t_s,command_m\n0,0\n0.2,0.001\n0.1,0.002\n";
   std::remove(out.c_str());
-  const Outcome o = frictionlab("simulate --set command_shape=table --set command_table_file=" + table + " --out " + out);
+  const Outcome o = cli("simulate --set command_shape=table --set command_table_file=" + table + " --out " + out);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find(table + "': row 4"), std::string::npos) << o.stderr_text;
@@ -140,7 +135,7 @@ TEST(Cli, AnUnsortedCommandTableIsRefusedNamingTheFileAndTheRowAndNothingIsWritt
 
 TEST(Cli, AScenarioSetsTheInputsAndSetStillOverridesThem) {
   const std::string stats = temp("run.json");
-  const Outcome o = frictionlab("simulate --scenario sine-tracking --set t_end_s=0.3 --method event-cvode --stats " + stats);
+  const Outcome o = cli("simulate --scenario sine-tracking --set t_end_s=0.3 --method event-cvode --stats " + stats);
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
   const auto summary = nlohmann::json::parse(std::ifstream(stats));
   EXPECT_EQ(summary["scenario"], "sine-tracking");
@@ -151,7 +146,7 @@ TEST(Cli, AScenarioSetsTheInputsAndSetStillOverridesThem) {
 }
 
 TEST(Cli, AnUnwritableOutputPathFailsBeforeAnyWork) {
-  const Outcome o = frictionlab("simulate --out /nonexistent-dir/x.csv");
+  const Outcome o = cli("simulate --out /nonexistent-dir/x.csv");
   EXPECT_NE(o.exit_code, 0);
   EXPECT_EQ(line_count(o.stderr_text), 1);
   EXPECT_NE(o.stderr_text.find("--out"), std::string::npos) << o.stderr_text;
@@ -160,14 +155,14 @@ TEST(Cli, AnUnwritableOutputPathFailsBeforeAnyWork) {
 TEST(Cli, ANanInAConfigFileIsRejectedNamingTheField) {
   const std::string config = temp("nan.toml");
   std::ofstream(config) << "jack_mass_kg = nan\n";
-  const Outcome o = frictionlab("simulate --config " + config);
+  const Outcome o = cli("simulate --config " + config);
   EXPECT_NE(o.exit_code, 0);
   EXPECT_NE(o.stderr_text.find("jack_mass_kg"), std::string::npos) << o.stderr_text;
 }
 
 TEST(Cli, SimulateWritesTheCsvAndTheJsonSummary) {
   const std::string out = temp("run.csv"), stats = temp("run.json");
-  const Outcome o = frictionlab("simulate --method borello-fixed --step-s 1e-5 --set jack_mass_kg=10 --out " +
+  const Outcome o = cli("simulate --method borello-fixed --step-s 1e-5 --set jack_mass_kg=10 --out " +
                                 out + " --stats " + stats);
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
   std::ifstream csv(out);
@@ -192,7 +187,7 @@ TEST(Cli, SimulateWritesTheCsvAndTheJsonSummary) {
 
 TEST(Cli, AnUnstableStepWarnsOnStderrAndInTheJson) {
   const std::string stats = temp("unstable.json");
-  const Outcome o = frictionlab("simulate --set jack_mass_kg=0.1 --step-s 1e-5 --stats " + stats);
+  const Outcome o = cli("simulate --set jack_mass_kg=0.1 --step-s 1e-5 --stats " + stats);
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("warning"), std::string::npos);
   const auto summary = nlohmann::json::parse(std::ifstream(stats));
@@ -200,18 +195,18 @@ TEST(Cli, AnUnstableStepWarnsOnStderrAndInTheJson) {
 }
 
 TEST(Cli, HelpAndVersionAnswer) {
-  EXPECT_EQ(frictionlab("--version").exit_code, 0);
-  const Outcome help = frictionlab("simulate --help");
+  EXPECT_EQ(cli("--version").exit_code, 0);
+  const Outcome help = cli("simulate --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.stdout_text.find("borello-fixed"), std::string::npos);
-  EXPECT_EQ(frictionlab("parameters --help").exit_code, 0);
+  EXPECT_EQ(cli("parameters --help").exit_code, 0);
 }
 
 TEST(Cli, SweepNamesAnUnknownOptionAsUnknownAndAValueAsGiven) {
   for (const auto& [args, says] : {std::pair{"--bogus", "unknown option '--bogus'"},
                                    std::pair{"--no-plot", "unknown option '--no-plot'"},
                                    std::pair{"--masses 1,0.0", "--masses: 0.0 is out of range"}}) {
-    const Outcome o = frictionlab(std::string("sweep ") + args + " --out " + temp("named.csv"));
+    const Outcome o = cli(std::string("sweep ") + args + " --out " + temp("named.csv"));
     EXPECT_EQ(o.exit_code, 2) << args;
     EXPECT_NE(o.stderr_text.find(says), std::string::npos) << args << ": " << o.stderr_text;
   }
@@ -223,7 +218,7 @@ TEST(Cli, SweepRejectsBadInputBeforeAnyWork) {
                            "--set jack_mass_kg=-3", "--jobs 0", "--frobnicate 1", "--jobs 100000", "--jobs 2.7",
                            "--repeats 1e300", "--repeat-budget-s -1", "--repeat-budget-s nan",
                            "--methods karnopp-fixed --karnopp-band -1"}) {
-    const Outcome o = frictionlab(std::string("sweep ") + args + " --out " + out);
+    const Outcome o = cli(std::string("sweep ") + args + " --out " + out);
     EXPECT_EQ(o.exit_code, 2) << args;
     EXPECT_EQ(line_count(o.stderr_text), 1) << args << ": " << o.stderr_text;
     EXPECT_FALSE(exists(out)) << args;
@@ -232,7 +227,7 @@ TEST(Cli, SweepRejectsBadInputBeforeAnyWork) {
 
 TEST(Cli, SweepWritesOneRowPerApplicableCaseAndListsTheRestInItsJson) {
   const std::string out = temp("sweep.csv");
-  const Outcome o = frictionlab("sweep --systems oscillator --methods borello-fixed,event-cvode,event-ida "
+  const Outcome o = cli("sweep --systems oscillator --methods borello-fixed,event-cvode,event-ida "
                                 "--masses 1 --bulk-moduli inf,1e9 --steps 1e-5 "
                                 "--rtols 1e-6 --repeats 1 --jobs 1 --out " + out);
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
@@ -265,7 +260,7 @@ TEST(Cli, ANonFiniteStateIsAFailureNamingTheTimeAndTheStateNeverAResult) {
   // and the state overflows within a few steps.
   const std::string stats = temp("nonfinite.json");
   std::remove(stats.c_str());
-  const Outcome o = frictionlab("simulate --system oscillator --set mass_kg=1e-300 --method borello-fixed --stats " + stats);
+  const Outcome o = cli("simulate --system oscillator --set mass_kg=1e-300 --method borello-fixed --stats " + stats);
   EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("non-finite state at t = "), std::string::npos) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("v_m_per_s"), std::string::npos) << o.stderr_text;
@@ -277,7 +272,7 @@ TEST(Cli, AnOutputThroughASymbolicLinkReplacesTheFileItNamesAndKeepsTheLink) {
   std::remove(link.c_str());
   { std::ofstream(target) << "old\n"; }
   ASSERT_EQ(symlink(target.c_str(), link.c_str()), 0);
-  const Outcome o = frictionlab("simulate --out " + link + " --stats " + temp("link.json"));
+  const Outcome o = cli("simulate --out " + link + " --stats " + temp("link.json"));
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
   char buffer[4096] = {};
   ASSERT_GT(readlink(link.c_str(), buffer, sizeof buffer - 1), 0) << "the link must stay a link";
@@ -288,7 +283,7 @@ TEST(Cli, AnOutputThroughASymbolicLinkReplacesTheFileItNamesAndKeepsTheLink) {
 }
 
 TEST(Cli, AnOutputToAStreamIsWrittenToItNeverRenamedOver) {
-  const Outcome o = frictionlab("simulate --stats /dev/stdout --out /dev/null");
+  const Outcome o = cli("simulate --stats /dev/stdout --out /dev/null");
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
   EXPECT_NE(o.stdout_text.find("\"final_x_m\""), std::string::npos);
   struct stat st {};
@@ -301,11 +296,11 @@ TEST(Cli, OutputsAreAllOrNothingAndTwoOutputsMayNotShareAPath) {
   std::remove(csv.c_str());
   std::remove(same.c_str());
   mkdir(dir.c_str(), 0755);
-  Outcome o = frictionlab("simulate --out " + csv + " --stats " + dir);
+  Outcome o = cli("simulate --out " + csv + " --stats " + dir);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("is a directory"), std::string::npos) << o.stderr_text;
   EXPECT_FALSE(exists(csv));
-  o = frictionlab("simulate --out " + same + " --stats " + same);
+  o = cli("simulate --out " + same + " --stats " + same);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("same file"), std::string::npos) << o.stderr_text;
   EXPECT_FALSE(exists(same));
@@ -371,7 +366,7 @@ TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOn
   std::ofstream(journal, std::ios::app) << "1\tok\toscillator,,second-order,borello-fixed";
 
   // A journal of another sweep is refused.
-  Outcome o = frictionlab("sweep --systems oscillator --methods borello-fixed --steps 1e-5 --masses 1 --repeats 1"
+  Outcome o = cli("sweep --systems oscillator --methods borello-fixed --steps 1e-5 --masses 1 --repeats 1"
                           " --jobs 1 --resume --out " + dir + "/cut.csv");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("is the journal of another sweep"), std::string::npos) << o.stderr_text;
@@ -387,18 +382,18 @@ TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOn
 TEST(Cli, EmptyAxesAndBadFigure3MethodsAreRefusedBeforeAnythingIsCreated) {
   const std::string dir = temp("figure3_dir");
   std::filesystem::remove_all(dir);
-  Outcome o = frictionlab("figure3 --method nope --out " + dir);
+  Outcome o = cli("figure3 --method nope --out " + dir);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir));
-  o = frictionlab("figure3 --dt-out inf --no-plot --out " + dir);
+  o = cli("figure3 --dt-out inf --no-plot --out " + dir);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("--dt-out"), std::string::npos) << o.stderr_text;
   EXPECT_FALSE(std::filesystem::exists(dir));
-  o = frictionlab("figure3 --set command_shape=sine --out " + dir);
+  o = cli("figure3 --set command_shape=sine --out " + dir);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("command_shape"), std::string::npos) << o.stderr_text;
   for (const char* axis : {"--methods", "--systems", "--models", "--scenarios"}) {
-    o = frictionlab(std::string("sweep ") + axis + " '' --out " + dir + "/sweep.csv");
+    o = cli(std::string("sweep ") + axis + " '' --out " + dir + "/sweep.csv");
     EXPECT_EQ(o.exit_code, 2) << axis;
     EXPECT_NE(o.stderr_text.find(axis), std::string::npos) << o.stderr_text;
   }
@@ -408,7 +403,7 @@ TEST(Cli, EmptyAxesAndBadFigure3MethodsAreRefusedBeforeAnythingIsCreated) {
 TEST(Cli, ScenariosRunsEveryChosenMethodOnEveryChosenScenarioAndWritesBothFiles) {
   const std::string dir = temp("scenarios");
   std::filesystem::remove_all(dir);
-  const Outcome o = frictionlab("scenarios --scenarios sine-tracking,hold-under-load --methods event-cvode,borello-fixed "
+  const Outcome o = cli("scenarios --scenarios sine-tracking,hold-under-load --methods event-cvode,borello-fixed "
                                 "--dt-out 1e-2 --out " + dir);
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
   const auto summary = nlohmann::json::parse(std::ifstream(dir + "/scenarios.json"));
@@ -420,37 +415,37 @@ TEST(Cli, ScenariosRunsEveryChosenMethodOnEveryChosenScenarioAndWritesBothFiles)
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "scenario,method,t_s,command_m,load_N,x_m,v_m_per_s,mode,friction_N");
-  EXPECT_EQ(frictionlab("scenarios --scenarios nope --out " + dir + "/x").exit_code, 2);
+  EXPECT_EQ(cli("scenarios --scenarios nope --out " + dir + "/x").exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/x"));
 }
 
 TEST(Cli, AMisspeltOptionGetsTheNearestKnownOneAndHelpShowsTheDefaults) {
-  Outcome o = frictionlab("simulate --step 1e-5");
+  Outcome o = cli("simulate --step 1e-5");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("unknown option '--step'; did you mean '--step-s'?"), std::string::npos) << o.stderr_text;
-  o = frictionlab("sweep --mases 1");
+  o = cli("sweep --mases 1");
   EXPECT_NE(o.stderr_text.find("did you mean '--masses'?"), std::string::npos) << o.stderr_text;
-  o = frictionlab("simulate --xyzzy-plugh 1");
+  o = cli("simulate --xyzzy-plugh 1");
   EXPECT_EQ(o.stderr_text.find("did you mean"), std::string::npos) << o.stderr_text;  // nothing near
-  o = frictionlab("simulate --rtol");
+  o = cli("simulate --rtol");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("--rtol"), std::string::npos) << o.stderr_text;
-  const Outcome help = frictionlab("simulate --help");
+  const Outcome help = cli("simulate --help");
   EXPECT_NE(help.stdout_text.find("--step-s SECONDS=1e-5"), std::string::npos) << help.stdout_text;
   EXPECT_NE(help.stdout_text.find("--karnopp-band V=0.0001"), std::string::npos);
-  EXPECT_EQ(frictionlab("").exit_code, 2);
-  EXPECT_EQ(frictionlab("frobnicate").exit_code, 2);
+  EXPECT_EQ(cli("").exit_code, 2);
+  EXPECT_EQ(cli("frobnicate").exit_code, 2);
 }
 
 TEST(Cli, ASettingTheMethodDoesNotReadIsWarnedAboutNeverDropped) {
-  Outcome o = frictionlab("simulate --method borello-fixed --rtol 1e-6 --set t_end_s=0.01");
+  Outcome o = cli("simulate --method borello-fixed --rtol 1e-6 --set t_end_s=0.01");
   EXPECT_EQ(o.exit_code, 0);
   EXPECT_NE(o.stderr_text.find("warning: --rtol = 1e-6 has no effect: borello-fixed is a fixed-step method"),
             std::string::npos) << o.stderr_text;
-  o = frictionlab("simulate --method event-cvode --step-s 1e-6 --set t_end_s=0.01");
+  o = cli("simulate --method event-cvode --step-s 1e-6 --set t_end_s=0.01");
   EXPECT_NE(o.stderr_text.find("--step-s = 1e-6 has no effect"), std::string::npos) << o.stderr_text;
-  o = frictionlab("simulate --method event-cvode --set t_end_s=0.01");
+  o = cli("simulate --method event-cvode --set t_end_s=0.01");
   EXPECT_EQ(o.stderr_text.find("warning"), std::string::npos) << o.stderr_text;
 }
 
@@ -462,23 +457,23 @@ TEST(Cli, SweepInputIsCheckedBeforeAnyWorkAndBlamesTheRightSystem) {
                                       std::pair{"reference_rtol = 5\n", "reference_rtol = 5 is out of range"},
                                       std::pair{"masses = []\n", "masses: at least one mass"}}) {
     std::ofstream(config) << content;
-    const Outcome o = frictionlab("sweep --config " + config + " --out " + dir + "/s.csv");
+    const Outcome o = cli("sweep --config " + config + " --out " + dir + "/s.csv");
     EXPECT_EQ(o.exit_code, 2) << content;
     EXPECT_NE(o.stderr_text.find(says), std::string::npos) << o.stderr_text;
   }
-  Outcome o = frictionlab("sweep --config " + dir + " --out " + dir + "/s.csv");
+  Outcome o = cli("sweep --config " + dir + " --out " + dir + "/s.csv");
   EXPECT_NE(o.stderr_text.find("is a directory"), std::string::npos) << o.stderr_text;
-  o = frictionlab("simulate --config " + dir);
+  o = cli("simulate --config " + dir);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("is a directory"), std::string::npos) << o.stderr_text;
-  o = frictionlab("sweep --cache /dev/null/c --out " + dir + "/s.csv");
+  o = cli("sweep --cache /dev/null/c --out " + dir + "/s.csv");
   EXPECT_NE(o.stderr_text.find("--cache"), std::string::npos) << o.stderr_text;
-  o = frictionlab("sweep --set foo=1 --out " + dir + "/s.csv");
+  o = cli("sweep --set foo=1 --out " + dir + "/s.csv");
   EXPECT_NE(o.stderr_text.find("known (actuator and oscillator)"), std::string::npos) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("belt_velocity_m_per_s"), std::string::npos) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("jack_mass_kg"), std::string::npos) << o.stderr_text;
   // The oscillator's own friction pair is the one at fault, not the actuator's.
-  o = frictionlab("sweep --systems oscillator --set static_friction_N=10 --out " + dir + "/s.csv");
+  o = cli("sweep --systems oscillator --set static_friction_N=10 --out " + dir + "/s.csv");
   EXPECT_NE(o.stderr_text.find("dynamic_friction_N = 40 exceeds static_friction_N = 10"), std::string::npos)
       << o.stderr_text;
   EXPECT_FALSE(std::filesystem::exists(dir + "/s.csv"));

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frictionlab/parameters.hpp"
+#include "support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -54,7 +55,7 @@ class Figure3 : public ::testing::Test {
   };
   static const Output& output() {
     static const Output out = [] {
-      const std::string dir = ::testing::TempDir() + "figure3_test_" + std::to_string(::getpid());
+      const std::string dir = frictionlab::testing::temp("figure3_test");
       fs::remove_all(dir);
       if (run_cli("figure3 --out " + dir + " --no-plot") != 0) throw std::runtime_error("figure3 failed");
       Output o{json::parse(std::ifstream(dir + "/figure3.json")), read_columns(dir + "/figure3.csv")};
@@ -126,7 +127,7 @@ TEST_F(Figure3, EveryCurveComesToRestWithAStaticErrorSetByFrictionAndTheLoopGain
 }
 
 TEST(Figure3Files, APngIsWrittenBesideTheCsvAndJson) {
-  const std::string dir = ::testing::TempDir() + "figure3_png";
+  const std::string dir = frictionlab::testing::temp("figure3_png");
   fs::remove_all(dir);
   ASSERT_EQ(run_cli("figure3 --out " + dir + " --masses 0.1,1000"), 0);
   std::ifstream png(dir + "/figure3.png", std::ios::binary);
@@ -139,7 +140,7 @@ TEST(Figure3Files, APngIsWrittenBesideTheCsvAndJson) {
 }
 
 TEST(Figure3Files, NothingIsWrittenWhenThePlotFails) {
-  const std::string dir = ::testing::TempDir() + "figure3_failed_plot";
+  const std::string dir = frictionlab::testing::temp("figure3_failed_plot");
   fs::remove_all(dir);
   fs::create_directories(dir);
   setenv("FRICTIONLAB_PLOT_SCRIPT", "/nonexistent/plot.py", 1);
@@ -149,7 +150,7 @@ TEST(Figure3Files, NothingIsWrittenWhenThePlotFails) {
 }
 
 TEST(Figure3Files, BadInputWritesNothing) {
-  const std::string dir = ::testing::TempDir() + "figure3_bad_input";
+  const std::string dir = frictionlab::testing::temp("figure3_bad_input");
   fs::remove_all(dir);
   EXPECT_EQ(run_cli("figure3 --out " + dir + " --masses 0.1,-1"), 2);
   EXPECT_EQ(run_cli("figure3 --out " + dir + " --set dynamic_friction_N=5000"), 2);

@@ -6,6 +6,7 @@
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
+#include "support.hpp"
 
 using namespace frictionlab;
 
@@ -102,7 +103,7 @@ TEST(Parameters, OscillatorNeedsAPositiveMass) {
 }
 
 TEST(Parameters, ConfigFileTakesTheSameNamesAndRejectsNan) {
-  const std::string path = ::testing::TempDir() + "frictionlab_config.toml";
+  const std::string path = frictionlab::testing::temp("config.toml");
   {
     std::ofstream f(path);
     f << "jack_mass_kg = 10\nflow_law = \"orifice\"\nbulk_modulus_Pa = inf\n";

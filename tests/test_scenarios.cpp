@@ -177,7 +177,7 @@ TEST(TableCommand, ATableEqualToARampGivesTheBuiltInRampsTrajectory) {
   ramp.bulk_modulus_Pa = std::numeric_limits<double>::infinity();
   ramp.t_end_s = 0.9;
   const double end = ramp.command_time_s + ramp.command_step_m / ramp.command_rate_m_per_s;
-  const std::string file = ::testing::TempDir() + "ramp_table.csv";
+  const std::string file = frictionlab::testing::temp("ramp_table.csv");
   {
     std::ofstream csv(file);
     csv.precision(17);
@@ -203,7 +203,7 @@ TEST(TableCommand, ATableEqualToARampGivesTheBuiltInRampsTrajectory) {
 }
 
 std::string table_error(const std::string& content) {
-  const std::string file = ::testing::TempDir() + "bad_table.csv";
+  const std::string file = frictionlab::testing::temp("bad_table.csv");
   std::ofstream(file) << content;
   try {
     read_input_table("command_table_file", file, "command_m");

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "frictionlab/sweep.hpp"
+#include "support.hpp"
 
 using namespace frictionlab;
 
@@ -158,7 +159,7 @@ TEST(Sweep, ParallelRunsGiveTheSerialResults) {
 TEST(Sweep, ACachedReferenceGivesTheSameResultsAsAFreshOne) {
   SweepConfig c = small_oscillator_sweep();
   c.methods = {"event-cvode"};
-  c.cache_dir = ::testing::TempDir() + "frictionlab_reference_cache_" + std::to_string(::getpid());
+  c.cache_dir = frictionlab::testing::temp("reference_cache");
   std::filesystem::remove_all(c.cache_dir);
   const auto fresh = run_sweep(c, nullptr);
   EXPECT_FALSE(std::filesystem::is_empty(c.cache_dir));
@@ -218,7 +219,7 @@ TEST(Sweep, AConfigFileSelectsSubsetsAndPinsParameters) {
   EXPECT_EQ(c.masses_kg.size(), 4u);
   EXPECT_TRUE(std::isinf(c.bulk_moduli_Pa.at(0)));
   EXPECT_DOUBLE_EQ(c.actuator.load_force_N, 200.0);
-  const std::string bad = ::testing::TempDir() + "bad_sweep_" + std::to_string(::getpid()) + ".toml";
+  const std::string bad = frictionlab::testing::temp("bad_sweep.toml");
   std::ofstream(bad) << "masses = [1, 2]\nmass_list = 3\n";
   try {
     apply_sweep_config_file(c, bad);
