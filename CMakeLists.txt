@@ -89,6 +89,30 @@ target_compile_options(frictionlab_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(frictionlab_cli PRIVATE frictionlab CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(frictionlab_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# The sweep over the ranks of an MPI job (Debian's Open MPI: libopenmpi-dev),
+# on whenever an MPI library is found; without one the program is the same
+# serial program. Only the command line links it.
+option(FRICTIONLAB_MPI "Build the sweep over MPI ranks when an MPI library is found" ON)
+set(FRICTIONLAB_WITH_MPI OFF)
+if(FRICTIONLAB_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(FRICTIONLAB_WITH_MPI ON)
+  endif()
+endif()
+if(FRICTIONLAB_WITH_MPI)
+  add_library(frictionlab_mpi STATIC src/parallel/mpi_session.cpp src/parallel/mpi_sweep.cpp src/parallel/in_flight.cpp)
+  target_include_directories(frictionlab_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(frictionlab_mpi PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(frictionlab_mpi PUBLIC frictionlab MPI::MPI_CXX)
+  target_link_libraries(frictionlab_cli PRIVATE frictionlab_mpi)
+  target_compile_definitions(frictionlab_cli PRIVATE FRICTIONLAB_WITH_MPI=1)
+  message(STATUS "frictionlab: the MPI sweep is built (MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "frictionlab: no MPI library (or FRICTIONLAB_MPI=OFF): the sweep runs on one process (apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+
 # cmake --install: the library, its public headers, the program, the plot
 # script and a CMake package (find_package(frictionlab) -> frictionlab::frictionlab).
 install(TARGETS frictionlab EXPORT frictionlabTargets

@@ -106,8 +106,10 @@ struct SweepRow {
   double model_err_linf_m = NAN;  // first-order rows: against the second-order reference
   double wall_s = NAN;
   int wall_runs = 0;  // the runs wall_s is the median of
-  // A row resumed from a sweep journal: its CSV line as written then.
-  std::string journal_line;
+  // A row run elsewhere, resumed from a sweep journal or run by another MPI
+  // rank: its CSV line as written there (the fields above it are then unset).
+  std::string csv_line;
+  int rank = 0;  // the MPI rank that ran it (-1: resumed from a journal)
   SolverStats stats;
   double stiffness_ratio = NAN;        // |lambda|max / |lambda|min of the slip-mode Jacobian
   double fastest_eigenvalue_per_s = NAN;
@@ -119,15 +121,19 @@ struct SweepResult {
   std::vector<SweepRow> rows;
   std::vector<SweepPlan::Excluded> not_applicable;
   double wall_s;
+  long references = 0;                            // distinct references the cases run needed
+  std::vector<long> references_computed_by_rank;  // computed here, not read from the cache folder
+  int ranks = 1;                                  // MPI ranks of the job
 };
 
 // Runs every case that applies, on config.jobs threads;
 // on_done is called (serialised) after each case.
 SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done);
 
-void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows);
-// One row, as write_sweep_csv writes it (a resumed row's journal line aside).
-void write_sweep_csv_row(std::ostream& out, const SweepRow& row);
+// with_rank: a last column, the MPI rank that ran each row.
+void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows, bool with_rank = false);
+// One row, as write_sweep_csv writes it.
+void write_sweep_csv_row(std::ostream& out, const SweepRow& row, bool with_rank = false);
 
 // Metrics of a run against a reference on the same output grid.
 struct Metrics {

@@ -12,8 +12,34 @@
 #include "frictionlab/parameters.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
+#ifdef FRICTIONLAB_WITH_MPI
+#include "parallel/mpi_session.hpp"
+#endif
+
+namespace {
+
+// Under an MPI launcher every rank parses the same command line: rank 0
+// alone reports what is wrong with it.
+int rank() {
+#ifdef FRICTIONLAB_WITH_MPI
+  return frictionlab::parallel::Session::rank();
+#else
+  return 0;
+#endif
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+#ifdef FRICTIONLAB_WITH_MPI
+  const frictionlab::parallel::Session mpi(argc, argv);  // MPI only when a launcher started this process
+  if (mpi.size() > 1 && !(argc >= 2 && std::string(argv[1]) == "sweep")) {
+    if (mpi.rank() == 0)
+      std::cerr << "frictionlab: error: only 'sweep' spreads over the " << mpi.size()
+                << " ranks of an MPI job; run the other commands without mpirun\n";
+    return 2;
+  }
+#endif
   CLI::App app("Coulomb friction in an electrohydraulic actuator: fixed-step and event-driven simulation.",
                "frictionlab");
   app.set_version_flag("--version", std::string("frictionlab ") + frictionlab::kVersion);
@@ -39,13 +65,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::RequiredError& e) {
-    std::cerr << app.help() << "frictionlab: error: a command is required\n";
+    if (rank() == 0) std::cerr << app.help() << "frictionlab: error: a command is required\n";
     return 2;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "frictionlab: error: " << e.what() << "\n";
+    if (rank() == 0) std::cerr << "frictionlab: error: " << e.what() << "\n";
     return 2;
   } catch (const frictionlab::InputError& error) {
-    std::cerr << "frictionlab: error: " << error.what() << "\n";
+    if (rank() == 0) std::cerr << "frictionlab: error: " << error.what() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "frictionlab: failure: out of memory (a smaller --dt-out grid, fewer cases or --out to stream "

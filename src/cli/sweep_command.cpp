@@ -17,41 +17,58 @@
 #include "frictionlab/run.hpp"
 #include "frictionlab/sweep.hpp"
 #include "io/summaries.hpp"
+#ifdef FRICTIONLAB_WITH_MPI
+#include "parallel/mpi_session.hpp"
+#include "parallel/mpi_sweep.hpp"
+#endif
 
 namespace frictionlab::cli {
 namespace {
 
-void run_sweep_command(SweepConfig config, const std::string& out_path, bool resume) {
-  const std::string json_path = out_path.size() > 4 && out_path.substr(out_path.size() - 4) == ".csv"
-                                    ? out_path.substr(0, out_path.size() - 4) + ".json"
-                                    : out_path + ".json";
+// The outputs, opened before the sweep runs so that a bad --out fails first.
+struct SweepOutputs {
+  std::string csv_path, json_path;
+  std::unique_ptr<AtomicFile> csv, json;
+};
+
+SweepOutputs open_outputs(const SweepConfig& config, const std::string& out_path) {
+  SweepOutputs out;
+  out.csv_path = out_path;
+  out.json_path = out_path.size() > 4 && out_path.substr(out_path.size() - 4) == ".csv"
+                      ? out_path.substr(0, out_path.size() - 4) + ".json"
+                      : out_path + ".json";
   if (const auto parent = std::filesystem::path(out_path).parent_path(); !parent.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);
     if (ec) throw InputError("--out: cannot create '" + parent.string() + "': " + ec.message());
   }
-  AtomicFile csv(out_path, "--out");
-  AtomicFile json(json_path, "--out");
-  require_distinct({&csv, &json});
-  // The journal of finished rows: kept when the sweep is interrupted, removed
-  // once the outputs are written.
-  config.journal_path = out_path + ".partial";
-  config.resume = resume;
+  out.csv = std::make_unique<AtomicFile>(out.csv_path, "--out");
+  out.json = std::make_unique<AtomicFile>(out.json_path, "--out");
+  require_distinct({out.csv.get(), out.json.get()});
   const bool journal_found = std::filesystem::exists(config.journal_path);
-  if (resume && !journal_found)
+  if (config.resume && !journal_found)
     std::cerr << "sweep: --resume: no journal '" << config.journal_path << "' to resume; running every case\n";
-  if (!resume && journal_found)
+  if (!config.resume && journal_found)
     std::cerr << "sweep: the journal '" << config.journal_path
               << "' of an interrupted sweep is replaced (the same command with --resume would have continued it)\n";
-  const std::size_t total = plan_sweep(config).cases.size();
-  Progress progress("sweep", static_cast<long>(total));
-  const SweepResult result = run_sweep(config, [&](const SweepRow& row) {
-    progress.step(row.sweep_case.spec.scenario + " " + row.sweep_case.spec.method + " " + row.sweep_case.accuracy_setting);
-  });
-  progress.finish();
-  write_sweep_csv(csv.stream(), result.rows);
-  json.stream() << sweep_json(config, result).dump(2) << "\n";
-  commit_all({&csv, &json});  // both or neither
+  return out;
+}
+
+// The journal of finished rows: kept when the sweep is interrupted, removed
+// once the outputs are written.
+void set_journal(SweepConfig& config, const std::string& out_path, bool resume) {
+  config.journal_path = out_path + ".partial";
+  config.resume = resume;
+}
+
+std::string row_label(const SweepRow& row) {
+  return row.sweep_case.spec.scenario + " " + row.sweep_case.spec.method + " " + row.sweep_case.accuracy_setting;
+}
+
+void write_outputs(SweepOutputs& out, const SweepConfig& config, const SweepResult& result) {
+  write_sweep_csv(out.csv->stream(), result.rows, result.ranks > 1);
+  out.json->stream() << sweep_json(config, result).dump(2) << "\n";
+  commit_all({out.csv.get(), out.json.get()});  // both or neither
   std::remove(config.journal_path.c_str());
   long ran = 0, not_applicable = 0, excluded = 0;
   for (const auto& r : result.rows) {
@@ -61,9 +78,47 @@ void run_sweep_command(SweepConfig config, const std::string& out_path, bool res
   for (const auto& e : result.not_applicable) excluded += e.combinations;
   std::cerr << "sweep: " << result.rows.size() << " cases (" << ran << " run, " << not_applicable
             << " not applicable, " << result.rows.size() - ran - not_applicable << " failed; " << excluded
-            << " combinations that do not apply listed in the JSON) in " << result.wall_s
-            << " s; wrote " << out_path << " and " << json_path << "\n";
+            << " combinations that do not apply listed in the JSON) in " << result.wall_s << " s";
+  if (result.ranks > 1) std::cerr << " on " << result.ranks << " MPI ranks";
+  std::cerr << "; wrote " << out.csv_path << " and " << out.json_path << "\n";
 }
+
+void run_sweep_command(SweepConfig config, const std::string& out_path, bool resume) {
+  set_journal(config, out_path, resume);
+  SweepOutputs out = open_outputs(config, out_path);
+  const std::size_t total = plan_sweep(config).cases.size();
+  Progress progress("sweep", static_cast<long>(total));
+  const SweepResult result = run_sweep(config, [&](const SweepRow& row) { progress.step(row_label(row)); });
+  progress.finish();
+  write_outputs(out, config, result);
+}
+
+#ifdef FRICTIONLAB_WITH_MPI
+// Every rank of the job runs this with the same command line; rank 0 alone
+// opens and writes the outputs and shows the progress of all ranks.
+void run_sweep_command_on_ranks(const Command& command, const std::string& out_path, bool resume) {
+  const bool root = parallel::Session::rank() == 0;
+  SweepConfig config;
+  std::optional<SweepOutputs> out;
+  std::exception_ptr error;
+  try {
+    // --jobs defaults to the cores this rank may run on: one under mpirun's
+    // default binding, --cpus-per-task under srun.
+    config = sweep_config_from_options(command.settings(), command.parameters(), parallel::cores_available());
+    set_journal(config, out_path, resume);
+    if (root) out = open_outputs(config, out_path);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  parallel::agree_on_setup(error);
+  std::optional<Progress> progress;
+  if (root) progress.emplace("sweep", static_cast<long>(plan_sweep(config).cases.size()), Progress::Style::tenths);
+  const SweepResult result = parallel::run_sweep_mpi(config, [&](const SweepRow& row) { progress->step(row_label(row)); });
+  if (!root) return;
+  progress->finish();
+  write_outputs(*out, config, result);
+}
+#endif
 
 }  // namespace
 
@@ -98,6 +153,13 @@ void add_sweep_command(CLI::App& root, int& status) {
   c.app().footer("\n" + methods_help());
   c.app().callback([command, out_path, resume, &status] {
     command->check_unknown();
+#ifdef FRICTIONLAB_WITH_MPI
+    if (parallel::Session::size() > 1) {
+      run_sweep_command_on_ranks(*command, *out_path, *resume);
+      status = 0;
+      return;
+    }
+#endif
     const SweepConfig config = sweep_config_from_options(
         command->settings(), command->parameters(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
     run_sweep_command(config, *out_path, *resume);

@@ -107,6 +107,64 @@ std::shared_ptr<const Reference> ReferenceCache::compute(const RunSpec& spec) co
   return reference;
 }
 
+namespace {
+
+nlohmann::json reference_json(const Reference& reference) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : reference.events)
+    events.push_back({{"t_s", e.t_s}, {"from", to_string(e.from)}, {"to", to_string(e.to)}, {"cause", e.cause}});
+  return {{"positions", reference.positions},
+          {"events", events},
+          {"trust_m", std::isnan(reference.trust_m) ? nlohmann::json(nullptr) : nlohmann::json(reference.trust_m)}};
+}
+
+std::shared_ptr<const Reference> reference_from(const nlohmann::json& stored) {
+  auto reference = std::make_shared<Reference>();
+  reference->positions = stored.at("positions").get<std::vector<double>>();
+  for (const auto& e : stored.at("events"))
+    reference->events.push_back({e.at("t_s"), mode_from(e.at("from")), mode_from(e.at("to")), e.at("cause")});
+  reference->trust_m = stored.at("trust_m").is_null() ? NAN : stored.at("trust_m").get<double>();
+  return reference;
+}
+
+// The reference a cache file holds for key, or null when the file is missing,
+// holds another key (a hash collision) or cannot be read (cut short, not
+// JSON): it is then computed again and the file replaced.
+std::shared_ptr<const Reference> stored_reference(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    const auto stored = nlohmann::json::parse(in);
+    if (stored.at("key") != key) return nullptr;
+    return reference_from(stored);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+std::string encode(const Reference& reference) { return reference_json(reference).dump(); }
+
+std::shared_ptr<const Reference> decode(const std::string& text) { return reference_from(nlohmann::json::parse(text)); }
+
+void ReferenceCache::put_future(const RunSpec& spec, std::shared_future<std::shared_ptr<const Reference>> future) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  memo_.emplace(key_of(spec), std::move(future));  // one already there (computed here) is kept
+}
+
+void ReferenceCache::put(const RunSpec& spec, const std::string& encoded) {
+  std::promise<std::shared_ptr<const Reference>> promise;
+  promise.set_value(decode(encoded));
+  put_future(spec, promise.get_future().share());
+}
+
+void ReferenceCache::put_failure(const RunSpec& spec, const std::string& message) {
+  std::promise<std::shared_ptr<const Reference>> promise;
+  promise.set_exception(std::make_exception_ptr(std::runtime_error(message)));
+  put_future(spec, promise.get_future().share());
+}
+
 std::shared_ptr<const Reference> ReferenceCache::get(const RunSpec& spec) {
   const std::string key = key_of(spec);
   std::promise<std::shared_ptr<const Reference>> promise;
@@ -128,31 +186,22 @@ std::shared_ptr<const Reference> ReferenceCache::get(const RunSpec& spec) {
   name << std::hex << fnv1a(key);
   const std::string path = directory_.empty() ? "" : directory_ + "/reference-" + name.str() + ".json";
   try {
-    if (!path.empty() && std::filesystem::exists(path)) {
-      const auto stored = nlohmann::json::parse(std::ifstream(path));
-      if (stored.at("key") == key) {
-        auto reference = std::make_shared<Reference>();
-        reference->positions = stored.at("positions").get<std::vector<double>>();
-        for (const auto& e : stored.at("events"))
-          reference->events.push_back({e.at("t_s"), mode_from(e.at("from")), mode_from(e.at("to")), e.at("cause")});
-        reference->trust_m = stored.at("trust_m").is_null() ? NAN : stored.at("trust_m").get<double>();
+    if (!path.empty())
+      if (auto reference = stored_reference(path, key)) {
         promise.set_value(reference);
         return reference;
       }
-    }
     auto reference = compute(spec);
+    ++computed_;
     if (!path.empty()) {
+      // Several processes may write one file at once (ranks, or jobs sharing
+      // the folder): each writes its own temporary and renames it, so a
+      // reader sees one whole file or none.
       std::filesystem::create_directories(directory_);
-      nlohmann::json events = nlohmann::json::array();
-      for (const auto& e : reference->events)
-        events.push_back({{"t_s", e.t_s}, {"from", to_string(e.from)}, {"to", to_string(e.to)}, {"cause", e.cause}});
+      nlohmann::json stored = reference_json(*reference);
+      stored["key"] = key;
       AtomicFile file(path, "reference cache");
-      file.stream() << nlohmann::json{{"key", key},
-                                      {"positions", reference->positions},
-                                      {"events", events},
-                                      {"trust_m", std::isnan(reference->trust_m) ? nlohmann::json(nullptr)
-                                                                                : nlohmann::json(reference->trust_m)}}
-                           .dump();
+      file.stream() << stored.dump();
       file.commit();
     }
     promise.set_value(reference);

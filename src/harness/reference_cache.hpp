@@ -3,6 +3,7 @@
 // memory, and on disk when a folder is given). Thread-safe.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <future>
 #include <map>
@@ -34,15 +35,29 @@ class ReferenceCache {
   std::shared_ptr<const Reference> get(const RunSpec& spec);
   // Specs with the same key share one reference.
   std::string key_of(const RunSpec& spec) const;
+  // A reference computed by another process (an MPI rank), as encode wrote
+  // it, or the message of its failure: get(spec) then returns it, or throws
+  // std::runtime_error(message), as if computed here.
+  void put(const RunSpec& spec, const std::string& encoded);
+  void put_failure(const RunSpec& spec, const std::string& message);
+  // The references this cache computed (not read from its folder nor put).
+  long computed() const { return computed_; }
 
  private:
   std::shared_ptr<const Reference> compute(const RunSpec& spec) const;
+  void put_future(const RunSpec& spec, std::shared_future<std::shared_ptr<const Reference>> future);
 
   double rtol_;
   std::string directory_;
   std::mutex mutex_;
   std::map<std::string, std::shared_future<std::shared_ptr<const Reference>>> memo_;
+  std::atomic<long> computed_{0};
 };
+
+// A reference as text, the same on disk and on the wire between ranks (JSON;
+// its numbers read back bit for bit).
+std::string encode(const Reference& reference);
+std::shared_ptr<const Reference> decode(const std::string& text);
 
 // One case against its (cached) reference; run_sweep calls it on every case.
 SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, ReferenceCache& cache);

@@ -16,6 +16,7 @@
 #include "frictionlab/solver_error.hpp"
 #include "reference_cache.hpp"
 #include "sweep_journal.hpp"
+#include "sweep_work.hpp"
 #include "io/summaries.hpp"
 
 namespace frictionlab {
@@ -277,90 +278,122 @@ double estimated_cost(const SweepCase& c) {
 
 }  // namespace
 
-SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done) {
-  const auto start = std::chrono::steady_clock::now();
-  SweepPlan plan = plan_sweep(config);
-  const std::vector<SweepCase>& cases = plan.cases;
-  ReferenceCache cache(config.reference_rtol, config.cache_dir);
-  std::vector<SweepRow> rows(cases.size());
+SweepWork::SweepWork(const SweepConfig& config, SweepPlan the_plan)
+    : start(std::chrono::steady_clock::now()),
+      plan(std::move(the_plan)),
+      cache(config.reference_rtol, config.cache_dir),
+      rows(plan.cases.size()),
+      done(plan.cases.size(), 0) {}
+
+std::unique_ptr<SweepWork> plan_work(const SweepConfig& config, bool open_journal) {
+  auto work = std::make_unique<SweepWork>(config, plan_sweep(config));
   // Rows a journal of this sweep already holds (--resume) are not run again.
-  std::vector<char> done(cases.size(), 0);
-  std::unique_ptr<SweepJournal> journal;
-  if (!config.journal_path.empty())
-    journal = std::make_unique<SweepJournal>(config.journal_path, cases, cache, config.resume, rows, done);
-  if (on_done)
-    for (std::size_t i = 0; i < cases.size(); ++i)
-      if (done[i]) on_done(rows[i]);
-  const int jobs = static_cast<int>(std::clamp<long>(config.jobs, 1, std::min<long>(kMaxJobs, std::max<std::size_t>(cases.size(), 1))));
-  // Runs work(i) for i in order over the jobs, each taking the next index when free.
-  auto in_parallel = [jobs](std::size_t count, const std::function<void(std::size_t)>& work) {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t i = next++; i < count; i = next++) work(i);
-    };
-    std::vector<std::thread> threads;
-    for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
+  if (open_journal && !config.journal_path.empty())
+    work->journal = std::make_unique<SweepJournal>(config.journal_path, work->plan.cases, work->cache, config.resume,
+                                                   work->rows, work->done);
+  return work;
+}
+
+void plan_remaining(SweepWork& work) {
+  const std::vector<SweepCase>& cases = work.plan.cases;
+  // Every distinct reference first: computed on demand, the cases that shared
+  // one waited for it (the sweep used 1.2 of 2 cores).
+  std::map<std::string, std::size_t> index_of;
+  auto want = [&](const RunSpec& spec) {
+    const auto [at, added] = index_of.emplace(work.cache.key_of(spec), work.references.size());
+    if (added) work.references.push_back(spec);
+    return at->second;
   };
-
-  // First every distinct reference, spread over the jobs: computed on demand,
-  // the cases that shared one waited for it (the sweep used 1.2 of 2 cores).
-  // A reference that fails is kept as its failure and reported by its cases.
-  std::vector<RunSpec> references;
-  {
-    std::set<std::string> keys;
-    auto want = [&](const RunSpec& spec) {
-      if (keys.insert(cache.key_of(spec)).second) references.push_back(spec);
-    };
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      if (done[i]) continue;
-      want(cases[i].spec);
-      if (const std::optional<RunSpec> second = true_response_of(cases[i].spec)) want(*second);
-    }
+  work.reference_of.assign(cases.size(), SweepWork::none);
+  work.true_response_of.assign(cases.size(), SweepWork::none);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (work.done[i]) continue;
+    work.reference_of[i] = want(cases[i].spec);
+    if (const std::optional<RunSpec> second = true_response_of(cases[i].spec)) work.true_response_of[i] = want(*second);
   }
-  in_parallel(references.size(), [&](std::size_t i) {
-    try {
-      cache.get(references[i]);
-    } catch (const std::exception&) {
-      // kept in the cache; each case needing it reports it
-    }
-  });
-
   // Then the cases, the costliest first (the longest fixed-step rungs), so
   // that no long case starts last and leaves the other jobs idle; rows stay in
   // case order.
-  std::vector<std::size_t> order;
+  work.order.clear();
   for (std::size_t i = 0; i < cases.size(); ++i)
-    if (!done[i]) order.push_back(i);
+    if (!work.done[i]) work.order.push_back(i);
   std::vector<double> cost(cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) cost[i] = estimated_cost(cases[i]);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
-  std::mutex report;
-  in_parallel(order.size(), [&](std::size_t k) {
-    const std::size_t i = order[k];
-    rows[i] = run_sweep_case(cases[i], config, cache);
-    std::lock_guard<std::mutex> lock(report);
-    if (journal) journal->append(i, rows[i]);
-    if (on_done) on_done(rows[i]);
-  });
-  return {std::move(rows), std::move(plan.not_applicable),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  std::stable_sort(work.order.begin(), work.order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
 }
 
-void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {
+void in_parallel(int jobs, std::size_t count, const std::function<void(std::size_t)>& work) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) work(i);
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+}
+
+int sweep_jobs(const SweepConfig& config, std::size_t cases) {
+  return static_cast<int>(std::clamp<long>(config.jobs, 1, std::min<long>(kMaxJobs, std::max<std::size_t>(cases, 1))));
+}
+
+void compute_reference(SweepWork& work, std::size_t reference) {
+  try {
+    work.cache.get(work.references[reference]);
+  } catch (const std::exception&) {
+    // kept in the cache; each case needing it reports it
+  }
+}
+
+SweepResult finish(SweepWork& work) {
+  SweepResult result;
+  result.rows = std::move(work.rows);
+  result.not_applicable = std::move(work.plan.not_applicable);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - work.start).count();
+  result.references = static_cast<long>(work.references.size());
+  result.references_computed_by_rank = {work.cache.computed()};
+  return result;
+}
+
+SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done) {
+  const std::unique_ptr<SweepWork> work = plan_work(config, true);
+  if (on_done)
+    for (std::size_t i = 0; i < work->rows.size(); ++i)
+      if (work->done[i]) on_done(work->rows[i]);
+  plan_remaining(*work);
+  const int jobs = sweep_jobs(config, work->plan.cases.size());
+  in_parallel(jobs, work->references.size(), [&](std::size_t j) { compute_reference(*work, j); });
+  std::mutex report;
+  in_parallel(jobs, work->order.size(), [&](std::size_t k) {
+    const std::size_t i = work->order[k];
+    SweepRow& row = work->rows[i];
+    row = run_sweep_case(work->plan.cases[i], config, work->cache);
+    std::lock_guard<std::mutex> lock(report);
+    if (work->journal) work->journal->append(i, row);
+    if (on_done) on_done(row);
+  });
+  return finish(*work);
+}
+
+void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows, bool with_rank) {
   out << "system,scenario,model,method,family,method_parameters,mass_kg,bulk_modulus_Pa,accuracy_setting,status,status_detail,err_linf_m,err_rms_m,err_final_m,"
          "event_time_err_s,events_matched,events_missed,events_spurious,static_error_m,stick_slip_transitions,reversals,"
          "lost_motion_mean_s,lost_motion_err_s,model_err_linf_m,wall_s,wall_runs,"
          "steps,rhs_evals,rhs_evals_jacobian,jac_evals,root_evals,events,restarts,stiffness_ratio,"
-         "fastest_eigenvalue_per_s,explicit_step_bound_s,reference_trust_m\n";
-  for (const auto& r : rows) {
-    if (!r.journal_line.empty()) out << r.journal_line << '\n';
-    else write_sweep_csv_row(out, r);
-  }
+         "fastest_eigenvalue_per_s,explicit_step_bound_s,reference_trust_m"
+      << (with_rank ? ",rank\n" : "\n");
+  for (const auto& r : rows) write_sweep_csv_row(out, r, with_rank);
 }
 
-void write_sweep_csv_row(std::ostream& out, const SweepRow& r) {
+void write_sweep_csv_row(std::ostream& out, const SweepRow& r, bool with_rank) {
+  auto rank = [&] {
+    if (with_rank) out << ',' << (r.rank >= 0 ? std::to_string(r.rank) : std::string());
+    out << '\n';
+  };
+  if (!r.csv_line.empty()) {
+    out << r.csv_line;
+    return rank();
+  }
   auto num = [](double x) {
     if (std::isnan(x)) return std::string();
     std::ostringstream s;
@@ -387,13 +420,18 @@ void write_sweep_csv_row(std::ostream& out, const SweepRow& r) {
       << count(r.stats.steps) << ',' << count(r.stats.rhs_evals) << ',' << count(r.stats.rhs_evals_jacobian) << ','
       << count(r.stats.jacobian_evals) << ',' << count(r.stats.root_evals) << ',' << count(r.stats.events) << ','
       << count(r.stats.restarts) << ',' << num(r.stiffness_ratio) << ',' << num(r.fastest_eigenvalue_per_s) << ','
-      << num(r.explicit_step_bound_s) << ',' << num(r.reference_trust_m) << '\n';
+      << num(r.explicit_step_bound_s) << ',' << num(r.reference_trust_m);
+  rank();
 }
 
 nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) {
   using nlohmann::json;
   std::map<std::string, long> statuses;
   for (const auto& r : result.rows) statuses[to_string(r.status)]++;
+  // Rows resumed from a journal were run by an earlier job: not counted.
+  std::vector<long> cases_by_rank(static_cast<std::size_t>(std::max(result.ranks, 1)), 0);
+  for (const auto& r : result.rows)
+    if (r.rank >= 0 && r.rank < result.ranks) ++cases_by_rank[static_cast<std::size_t>(r.rank)];
   auto list = [](const std::vector<double>& v) {
     json a = json::array();
     for (double x : v) a.push_back(std::isinf(x) ? json("inf") : json(x));
@@ -446,6 +484,9 @@ nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) 
       {"not_applicable", not_applicable},
       {"statuses", statuses},
       {"wall_s", result.wall_s},
+      {"references", {{"distinct", result.references}, {"computed_by_rank", result.references_computed_by_rank}}},
+      {"ranks", result.ranks},
+      {"cases_by_rank", cases_by_rank},
   };
 }
 

@@ -6,9 +6,8 @@
 #include "frictionlab/parameters.hpp"
 
 namespace frictionlab {
-namespace {
 
-std::string fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache) {
+std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache) {
   std::string identity;
   for (const SweepCase& c : cases)
     identity += cache.key_of(c.spec) + '|' + c.spec.method + '|' + c.method_setting + '|' + c.accuracy_setting + '\n';
@@ -16,6 +15,8 @@ std::string fingerprint(const std::vector<SweepCase>& cases, const ReferenceCach
   s << "frictionlab sweep journal " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
   return s.str();
 }
+
+namespace {
 
 bool status_named(const std::string& text, RunStatus& status) {
   for (RunStatus s : {RunStatus::ok, RunStatus::unstable, RunStatus::chattering, RunStatus::solver_failure,
@@ -29,7 +30,7 @@ bool status_named(const std::string& text, RunStatus& status) {
 SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>& cases, const ReferenceCache& cache,
                            bool resume, std::vector<SweepRow>& rows, std::vector<char>& done)
     : path_(path) {
-  const std::string header = fingerprint(cases, cache);
+  const std::string header = sweep_fingerprint(cases, cache);
   bool appending = false;
   if (resume) {
     std::ifstream in(path);
@@ -56,7 +57,8 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
           continue;
         rows[index].sweep_case = cases[index];
         rows[index].status = status;
-        rows[index].journal_line = line.substr(second_tab + 1);
+        rows[index].csv_line = line.substr(second_tab + 1);
+        rows[index].rank = -1;
         done[index] = 1;
         ++resumed_;
       }

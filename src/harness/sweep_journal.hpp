@@ -16,10 +16,13 @@
 
 namespace frictionlab {
 
+// Names a sweep by its cases and reference settings: its journal's first line.
+std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache);
+
 class SweepJournal {
  public:
   // With resume, the rows of a journal of the same sweep at path are read
-  // into rows (journal_line and status set) and marked in done; the journal
+  // into rows (csv_line and status set) and marked in done; the journal
   // is then appended to. Without resume (or without a journal to resume) it
   // starts afresh.
   SweepJournal(const std::string& path, const std::vector<SweepCase>& cases, const ReferenceCache& cache, bool resume,

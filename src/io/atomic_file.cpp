@@ -68,7 +68,12 @@ AtomicFile::AtomicFile(std::string path, std::string what)
     destination_ = fs::weakly_canonical(path_, ec).string();
     if (ec) throw InputError(what_ + ": cannot resolve the link '" + path_ + "': " + ec.message());
   }
-  temporary_ = streaming_ ? destination_ : destination_ + ".tmp." + std::to_string(::getpid());
+  // Unique to this host and process: ranks of an MPI job on several nodes
+  // may write into one shared folder, with the same process ids.
+  char host[256] = "host";
+  ::gethostname(host, sizeof host - 1);
+  host[sizeof host - 1] = '\0';
+  temporary_ = streaming_ ? destination_ : destination_ + ".tmp." + host + "." + std::to_string(::getpid());
   stream_.open(temporary_, std::ios::out | std::ios::trunc);
   if (!stream_)
     throw InputError(what_ + ": cannot write '" + path_ + "': " + std::strerror(errno));
