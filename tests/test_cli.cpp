@@ -13,31 +13,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_support.hpp"
 #include "support.hpp"
 
+using frictionlab::testing::Outcome;
+using frictionlab::testing::run_shell;
 using frictionlab::testing::temp;
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string stdout_text, stderr_text;
-};
-
 Outcome cli(const std::string& args) {
-  const std::string err = temp("stderr.txt");
-  const std::string command = std::string(FRICTIONLAB_CLI) + " " + args + " 2>" + err;
-  Outcome out{};
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (std::size_t got = fread(buffer, 1, sizeof buffer, pipe)) out.stdout_text.append(buffer, got);
-  const int status = pclose(pipe);
-  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err);
-  std::stringstream s;
-  s << e.rdbuf();
-  out.stderr_text = s.str();
-  return out;
+  return run_shell(std::string(FRICTIONLAB_CLI) + " " + args, temp("stderr.txt"));
 }
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
@@ -324,25 +310,7 @@ TEST(Cli, ASignalRemovesTheTemporariesOfAnInterruptedRun) {
 namespace {
 // A sweep's CSV without its wall-time columns, which differ from run to run.
 std::string rows_without_wall_times(const std::string& path) {
-  std::ifstream in(path);
-  std::string header, line, out;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
-  for (std::string row; std::getline(in, row);) {
-    // Split at commas outside quotes.
-    std::vector<std::string> fields(1);
-    bool quoted = false;
-    for (char c : row) {
-      if (c == '"') quoted = !quoted;
-      if (c == ',' && !quoted) fields.emplace_back();
-      else fields.back() += c;
-    }
-    for (std::size_t i = 0; i < fields.size() && i < names.size(); ++i)
-      if (names[i] != "wall_s" && names[i] != "wall_runs") out += fields[i] + ",";
-    out += "\n";
-  }
-  return out;
+  return frictionlab::testing::rows_without(path, {"wall_s", "wall_runs"});
 }
 }  // namespace
 
