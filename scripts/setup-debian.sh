@@ -10,6 +10,7 @@ packages=(
   jupyter-nbconvert python3-ipykernel
   pybind11-dev python3-pybind11 python3-dev python3-pytest
   clang libclang-rt-dev
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

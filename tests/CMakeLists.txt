@@ -73,13 +73,6 @@ endif()
 
 # The sweep over MPI ranks, against the serial sweep, when it is built.
 if(FRICTIONLAB_WITH_MPI)
-  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version ERROR_QUIET)
-  set(mpiexec_is_open_mpi 0)
-  set(mpiexec_flags "")
-  if(mpiexec_version MATCHES "Open MPI|OpenRTE")
-    set(mpiexec_is_open_mpi 1)
-    set(mpiexec_flags "--oversubscribe")  # more ranks than cores on a small CI machine
-  endif()
   add_executable(frictionlab_mpi_tests test_mpi_sweep.cpp)
   target_link_libraries(frictionlab_mpi_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(frictionlab_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
@@ -87,8 +80,16 @@ if(FRICTIONLAB_WITH_MPI)
   target_compile_definitions(frictionlab_mpi_tests PRIVATE
     FRICTIONLAB_CLI="$<TARGET_FILE:frictionlab_cli>"
     FRICTIONLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}"
-    FRICTIONLAB_MPIEXEC_FLAGS="${mpiexec_flags}"
-    FRICTIONLAB_MPIEXEC_IS_OPEN_MPI=${mpiexec_is_open_mpi})
+    FRICTIONLAB_MPIEXEC_FLAGS="${FRICTIONLAB_MPIEXEC_FLAGS}"
+    FRICTIONLAB_MPIEXEC_IS_OPEN_MPI=${FRICTIONLAB_MPIEXEC_IS_OPEN_MPI})
   add_dependencies(frictionlab_mpi_tests frictionlab_cli)
-  gtest_discover_tests(frictionlab_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # In the sanitized build the ranks run without LeakSanitizer: Open MPI keeps
+  # memory to the end in components it unloads before the leak check, whose
+  # reports no suppression can name. ASan's memory errors and UBSan still
+  # stop a rank; the serial suite checks the same harness for leaks.
+  set(mpi_test_environment "")
+  if(FRICTIONLAB_SANITIZE)
+    set(mpi_test_environment ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  gtest_discover_tests(frictionlab_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${mpi_test_environment})
 endif()

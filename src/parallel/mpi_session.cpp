@@ -56,9 +56,13 @@ int Session::size() { return world_size; }
 int Session::ranks_on_node() { return node_size; }
 
 int cores_available() {
+  const int node_cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int fair_share = std::max(1, node_cores / std::max(1, node_size));
   cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return fair_share;
+  // Bound to a socket (Open MPI's binding above two ranks), several ranks
+  // share the same cores: each takes its share of the node, not them all.
+  return std::max(1, std::min(CPU_COUNT(&set), fair_share));
 }
 
 namespace {

@@ -22,8 +22,9 @@ class Session {
   static int ranks_on_node();
 };
 
-// The cores this process may run on (its affinity mask: mpirun binds each rank
-// to a core by default, srun to its --cpus-per-task).
+// The threads a rank runs by default: the cores it may run on (its affinity
+// mask: mpirun binds each of two ranks to a core, srun to --cpus-per-task),
+// but no more than its share of the node's cores.
 int cores_available();
 
 // Every rank agrees its setup went well (error null), or each throws: its own

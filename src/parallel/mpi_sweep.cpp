@@ -230,43 +230,9 @@ std::string csv_line_of(const SweepRow& row) {
   return text;
 }
 
-// Rank 0: its own workers take tasks from the ledger directly, while the main
-// thread serves the other ranks' requests.
-void serve(SweepWork& work, Runner& runner, const std::vector<int>& workers_by_rank,
-           const std::function<void(const SweepRow&)>& on_done) {
-  Coordinator ledger(work, static_cast<int>(workers_by_rank.size()), on_done);
-  std::vector<std::size_t> first_slot(workers_by_rank.size(), 0);
-  for (std::size_t r = 1; r < workers_by_rank.size(); ++r)
-    first_slot[r] = first_slot[r - 1] + static_cast<std::size_t>(workers_by_rank[r - 1]);
-
-  auto local_worker = [&](std::size_t slot) {
-    std::size_t index = 0;
-    std::string running;
-    try {
-      for (Task task; (task = ledger.next(0, index, nullptr)) != Task::stop;) {
-        if (task == Task::wait) {
-          ledger.wait_for_references();
-          std::string ignored;
-          if (ledger.failed(ignored)) return;
-          continue;
-        }
-        running = runner.describe(task, index);
-        in_flight::set(slot, running);
-        if (task == Task::reference) {
-          auto [ok, text] = runner.reference(index);
-          ledger.reference_done(0, index, ok, std::move(text));
-        } else {
-          ledger.case_done(index, runner.sweep_case(index));
-        }
-        in_flight::clear(slot);
-      }
-    } catch (const std::exception& e) {
-      ledger.fail(running + " failed: " + e.what());
-    }
-  };
-  std::vector<std::thread> locals;
-  for (int s = 0; s < workers_by_rank[0]; ++s) locals.emplace_back(local_worker, static_cast<std::size_t>(s));
-
+// Rank 0's main thread: the other ranks' requests, each answered at once.
+void serve_other_ranks(SweepWork& work, Runner& runner, Coordinator& ledger, const std::vector<int>& workers_by_rank,
+                       const std::vector<std::size_t>& first_slot) {
   long owed_stops = 0;  // every worker of every other rank is told to stop, once
   for (std::size_t r = 1; r < workers_by_rank.size(); ++r) owed_stops += workers_by_rank[r];
   auto idle = std::chrono::microseconds(20);
@@ -319,7 +285,52 @@ void serve(SweepWork& work, Runner& runner, const std::vector<int>& workers_by_r
     if (task == Task::stop) --owed_stops;
     send(reply.bytes(), source, kReplyTag);
   }
+}
+
+// Rank 0: its own workers take tasks from the ledger directly, while the main
+// thread serves the other ranks' requests.
+void serve(SweepWork& work, Runner& runner, const std::vector<int>& workers_by_rank,
+           const std::function<void(const SweepRow&)>& on_done) {
+  Coordinator ledger(work, static_cast<int>(workers_by_rank.size()), on_done);
+  std::vector<std::size_t> first_slot(workers_by_rank.size(), 0);
+  for (std::size_t r = 1; r < workers_by_rank.size(); ++r)
+    first_slot[r] = first_slot[r - 1] + static_cast<std::size_t>(workers_by_rank[r - 1]);
+
+  auto local_worker = [&](std::size_t slot) {
+    std::size_t index = 0;
+    std::string running;
+    try {
+      for (Task task; (task = ledger.next(0, index, nullptr)) != Task::stop;) {
+        if (task == Task::wait) {
+          ledger.wait_for_references();
+          std::string ignored;
+          if (ledger.failed(ignored)) return;
+          continue;
+        }
+        running = runner.describe(task, index);
+        in_flight::set(slot, running);
+        if (task == Task::reference) {
+          auto [ok, text] = runner.reference(index);
+          ledger.reference_done(0, index, ok, std::move(text));
+        } else {
+          ledger.case_done(index, runner.sweep_case(index));
+        }
+        in_flight::clear(slot);
+      }
+    } catch (const std::exception& e) {
+      ledger.fail(running + " failed: " + e.what());
+    }
+  };
+  std::vector<std::thread> locals;
+  for (int s = 0; s < workers_by_rank[0]; ++s) locals.emplace_back(local_worker, static_cast<std::size_t>(s));
+
+  try {
+    serve_other_ranks(work, runner, ledger, workers_by_rank, first_slot);
+  } catch (const std::exception& e) {
+    stop_job(std::string("rank 0 failed serving the other ranks: ") + e.what());
+  }
   for (auto& t : locals) t.join();
+  std::string failure;
   if (ledger.failed(failure)) stop_job(failure);
 }
 
