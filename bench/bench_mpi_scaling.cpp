@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
@@ -49,6 +50,8 @@ void BM_SweepCasesPerSecond(benchmark::State& state) {
     cases = summary["cases"].get<double>();
     sweep_s += summary["wall_s"].get<double>();
   }
+  std::remove(out.c_str());
+  std::remove((out.substr(0, out.size() - 4) + ".json").c_str());
   state.counters["cases"] = cases;
   state.counters["cases_per_s"] = benchmark::Counter(cases, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["sweep_cases_per_s"] = cases * static_cast<double>(state.iterations()) / sweep_s;

@@ -317,7 +317,8 @@ void plan_remaining(SweepWork& work) {
   work.order.clear();
   for (std::size_t i = 0; i < cases.size(); ++i)
     if (!work.done[i]) work.order.push_back(i);
-  std::vector<double> cost(cases.size());
+  std::vector<double>& cost = work.cost;
+  cost.resize(cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) cost[i] = estimated_cost(cases[i]);
   std::stable_sort(work.order.begin(), work.order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
 }

@@ -33,6 +33,7 @@ struct SweepWork {
   std::vector<std::size_t> reference_of;     // per case: its reference's index (none when done)
   std::vector<std::size_t> true_response_of; // per first-order case: its second-order reference (or none)
   std::vector<std::size_t> order;            // the cases not done, costliest first
+  std::vector<double> cost;                  // per case: its estimated cost (fixed steps; adaptive 1e5)
 };
 
 // Plans the sweep; with open_journal, opens (and with config.resume reads)

@@ -23,8 +23,14 @@ namespace {
 // Every message goes to or comes from rank 0: a request says what the
 // worker finished, the reply names its next task.
 constexpr int kRequestTag = 101, kReplyTag = 102;
-enum class Finished : std::uint8_t { nothing, reference, sweep_case };
-enum class Task : std::uint8_t { reference, sweep_case, wait, stop };
+// Another rank gets cases in batches of at least this estimated cost (a fixed
+// step each; an adaptive case counts 1e5), a few milliseconds of work, so that
+// a round trip to rank 0 (0.1-0.2 ms) is not paid on every case of 0.2 ms;
+// cases are handed out costliest first, so batches stay small where it matters.
+constexpr double kBatchCost = 1e5;
+constexpr std::size_t kBatchCases = 64;
+enum class Finished : std::uint8_t { nothing, reference, sweep_cases };
+enum class Task : std::uint8_t { reference, sweep_cases, wait, stop };
 
 void send(const std::string& bytes, int to, int tag) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
@@ -111,9 +117,11 @@ class Runner {
     return row;
   }
 
-  std::string describe(Task task, std::size_t index) const {
+  // "rank R: case I of N (...)", and for a batch "and K more cases".
+  std::string describe(Task task, const std::vector<std::size_t>& indices) const {
     std::ostringstream s;
     s << "rank " << rank_ << ": ";
+    const std::size_t index = indices.at(0);
     if (task == Task::reference) {
       const RunSpec& spec = work_.references[index];
       s << "reference " << index + 1 << " of " << work_.references.size() << " ("
@@ -129,6 +137,7 @@ class Runner {
       << to_string(c.spec.model) << ' ' << c.spec.method << ", mass " << number_text(c.mass_kg)
       << " kg, bulk modulus " << number_text(c.bulk_modulus_Pa) << " Pa, " << c.accuracy_setting
       << (c.method_setting.empty() ? "" : ", " + c.method_setting) << ")";
+    if (indices.size() > 1) s << " and " << indices.size() - 1 << " more cases of a batch";
     return s.str();
   }
 
@@ -151,24 +160,31 @@ class Coordinator {
         shipped_(work.references.size()),
         held_(static_cast<std::size_t>(ranks), std::vector<char>(work.references.size(), 0)) {}
 
-  // The next task of a worker of rank; for a case on another rank, the
-  // references it needs and lacks are added to ship.
-  Task next(int rank, std::size_t& index, std::vector<std::size_t>* ship) {
+  // The next task of a worker of rank: a reference, or cases (one for rank
+  // 0's own workers, a batch for another rank's, with the references they
+  // need and that rank lacks added to ship).
+  Task next(int rank, std::vector<std::size_t>& indices, std::vector<std::size_t>* ship) {
     std::lock_guard<std::mutex> lock(mutex_);
+    indices.clear();
     if (next_reference_ < work_.references.size()) {
-      index = next_reference_++;
+      indices.push_back(next_reference_++);
       return Task::reference;
     }
     if (references_done_ < work_.references.size()) return Task::wait;
     if (next_case_ >= work_.order.size()) return Task::stop;
-    index = work_.order[next_case_++];
-    if (ship)
-      for (std::size_t j : {work_.reference_of[index], work_.true_response_of[index]})
-        if (j != SweepWork::none && !held_[rank][j]) {
-          held_[rank][j] = 1;
-          ship->push_back(j);
-        }
-    return Task::sweep_case;
+    double batch_cost = 0.0;
+    do {
+      const std::size_t i = work_.order[next_case_++];
+      indices.push_back(i);
+      batch_cost += work_.cost[i];
+      if (ship)
+        for (std::size_t j : {work_.reference_of[i], work_.true_response_of[i]})
+          if (j != SweepWork::none && !held_[rank][j]) {
+            held_[rank][j] = 1;
+            ship->push_back(j);
+          }
+    } while (ship && batch_cost < kBatchCost && indices.size() < kBatchCases && next_case_ < work_.order.size());
+    return Task::sweep_cases;
   }
 
   void wait_for_references() {
@@ -246,7 +262,7 @@ void serve_other_ranks(SweepWork& work, Runner& runner, Coordinator& ledger, con
       // Polling, not a blocking receive: that would spin on a core rank 0's
       // workers need.
       std::this_thread::sleep_for(idle);
-      idle = std::min(2 * idle, std::chrono::microseconds(500));
+      idle = std::min(2 * idle, std::chrono::microseconds(100));
       continue;
     }
     idle = std::chrono::microseconds(20);
@@ -259,24 +275,27 @@ void serve_other_ranks(SweepWork& work, Runner& runner, Coordinator& ledger, con
       const std::size_t j = in.u64();
       const bool ok = in.u8() != 0;
       ledger.reference_done(source, j, ok, in.text());
-    } else if (finished == Finished::sweep_case) {
-      const std::size_t i = in.u64();
-      SweepRow row;
-      row.sweep_case = work.plan.cases[i];
-      row.status = static_cast<RunStatus>(in.u8());
-      row.csv_line = in.text();
-      row.rank = source;
-      ledger.case_done(i, std::move(row));
+    } else if (finished == Finished::sweep_cases) {
+      for (std::uint64_t n = in.u64(); n > 0; --n) {
+        const std::size_t i = in.u64();
+        SweepRow row;
+        row.sweep_case = work.plan.cases[i];
+        row.status = static_cast<RunStatus>(in.u8());
+        row.csv_line = in.text();
+        row.rank = source;
+        ledger.case_done(i, std::move(row));
+      }
     }
-    std::size_t index = 0;
-    std::vector<std::size_t> ship;
-    const Task task = ledger.next(source, index, &ship);
+    std::vector<std::size_t> indices, ship;
+    const Task task = ledger.next(source, indices, &ship);
     Writer reply;
-    reply.u8(static_cast<std::uint8_t>(task)).u64(index).u64(ship.size());
+    reply.u8(static_cast<std::uint8_t>(task)).u64(indices.size());
+    for (std::size_t i : indices) reply.u64(i);
+    reply.u64(ship.size());
     for (std::size_t j : ship) reply.u64(j).u8(ledger.shipped(j).first ? 1 : 0).text(ledger.shipped(j).second);
     const std::size_t slot = first_slot[source] + worker;
-    if (task == Task::reference || task == Task::sweep_case) {
-      std::string line = runner.describe(task, index);
+    if (task == Task::reference || task == Task::sweep_cases) {
+      std::string line = runner.describe(task, indices);
       line.replace(0, line.find(':'), "rank " + std::to_string(source));
       in_flight::set(slot, line);
     } else {
@@ -297,23 +316,23 @@ void serve(SweepWork& work, Runner& runner, const std::vector<int>& workers_by_r
     first_slot[r] = first_slot[r - 1] + static_cast<std::size_t>(workers_by_rank[r - 1]);
 
   auto local_worker = [&](std::size_t slot) {
-    std::size_t index = 0;
+    std::vector<std::size_t> indices;
     std::string running;
     try {
-      for (Task task; (task = ledger.next(0, index, nullptr)) != Task::stop;) {
+      for (Task task; (task = ledger.next(0, indices, nullptr)) != Task::stop;) {
         if (task == Task::wait) {
           ledger.wait_for_references();
           std::string ignored;
           if (ledger.failed(ignored)) return;
           continue;
         }
-        running = runner.describe(task, index);
+        running = runner.describe(task, indices);
         in_flight::set(slot, running);
         if (task == Task::reference) {
-          auto [ok, text] = runner.reference(index);
-          ledger.reference_done(0, index, ok, std::move(text));
+          auto [ok, text] = runner.reference(indices[0]);
+          ledger.reference_done(0, indices[0], ok, std::move(text));
         } else {
-          ledger.case_done(index, runner.sweep_case(index));
+          ledger.case_done(indices[0], runner.sweep_case(indices[0]));
         }
         in_flight::clear(slot);
       }
@@ -352,7 +371,8 @@ void work_for_root(SweepWork& work, Runner& runner, int workers) {
         }
         Reader in(reply);
         const auto task = static_cast<Task>(in.u8());
-        const std::size_t index = in.u64();
+        std::vector<std::size_t> indices(in.u64());
+        for (std::size_t& i : indices) i = in.u64();
         for (std::uint64_t n = in.u64(); n > 0; --n) {
           const std::size_t j = in.u64();
           const bool ok = in.u8() != 0;
@@ -368,17 +388,19 @@ void work_for_root(SweepWork& work, Runner& runner, int workers) {
           std::this_thread::sleep_for(std::chrono::milliseconds(2));
           continue;
         }
-        running = runner.describe(task, index);
-        in_flight::set(slot, running);
         if (task == Task::reference) {
-          const auto [ok, text] = runner.reference(index);
-          request.u8(static_cast<std::uint8_t>(Finished::reference)).u64(index).u8(ok ? 1 : 0).text(text);
+          running = runner.describe(task, indices);
+          in_flight::set(slot, running);
+          const auto [ok, text] = runner.reference(indices[0]);
+          request.u8(static_cast<std::uint8_t>(Finished::reference)).u64(indices[0]).u8(ok ? 1 : 0).text(text);
         } else {
-          const SweepRow row = runner.sweep_case(index);
-          request.u8(static_cast<std::uint8_t>(Finished::sweep_case))
-              .u64(index)
-              .u8(static_cast<std::uint8_t>(row.status))
-              .text(csv_line_of(row));
+          request.u8(static_cast<std::uint8_t>(Finished::sweep_cases)).u64(indices.size());
+          for (std::size_t i : indices) {
+            running = runner.describe(task, {i});
+            in_flight::set(slot, running);
+            const SweepRow row = runner.sweep_case(i);
+            request.u64(i).u8(static_cast<std::uint8_t>(row.status)).text(csv_line_of(row));
+          }
         }
         in_flight::clear(slot);
       }
