@@ -117,6 +117,12 @@ if(FRICTIONLAB_WITH_MPI)
     set(FRICTIONLAB_MPIEXEC_IS_OPEN_MPI 1)
     set(FRICTIONLAB_MPIEXEC_FLAGS "--oversubscribe")  # more ranks than cores on a small machine
   endif()
+  add_library(frictionlab_mpi_launch INTERFACE)
+  target_compile_definitions(frictionlab_mpi_launch INTERFACE
+    FRICTIONLAB_CLI="$<TARGET_FILE:frictionlab_cli>"
+    FRICTIONLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+    FRICTIONLAB_MPIEXEC_FLAGS="${FRICTIONLAB_MPIEXEC_FLAGS}"
+    FRICTIONLAB_MPIEXEC_IS_OPEN_MPI=${FRICTIONLAB_MPIEXEC_IS_OPEN_MPI})
 else()
   message(STATUS "frictionlab: no MPI library (or FRICTIONLAB_MPI=OFF): the sweep runs on one process (apt-get install libopenmpi-dev openmpi-bin)")
 endif()

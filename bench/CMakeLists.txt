@@ -7,10 +7,6 @@ target_link_libraries(frictionlab_bench PRIVATE frictionlab benchmark::benchmark
 if(FRICTIONLAB_WITH_MPI)
   add_executable(frictionlab_bench_mpi bench_mpi_scaling.cpp)
   target_link_libraries(frictionlab_bench_mpi PRIVATE benchmark::benchmark nlohmann_json::nlohmann_json)
-  target_compile_definitions(frictionlab_bench_mpi PRIVATE
-    FRICTIONLAB_CLI="$<TARGET_FILE:frictionlab_cli>"
-    FRICTIONLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}"
-    FRICTIONLAB_MPIEXEC_FLAGS="${FRICTIONLAB_MPIEXEC_FLAGS}"
-    FRICTIONLAB_MPIEXEC_IS_OPEN_MPI=${FRICTIONLAB_MPIEXEC_IS_OPEN_MPI})
+  target_link_libraries(frictionlab_bench_mpi PRIVATE frictionlab_mpi_launch)  # how to launch the program
   add_dependencies(frictionlab_bench_mpi frictionlab_cli)
 endif()

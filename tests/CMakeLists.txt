@@ -77,11 +77,7 @@ if(FRICTIONLAB_WITH_MPI)
   target_link_libraries(frictionlab_mpi_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(frictionlab_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(frictionlab_mpi_tests PRIVATE frictionlab)
-  target_compile_definitions(frictionlab_mpi_tests PRIVATE
-    FRICTIONLAB_CLI="$<TARGET_FILE:frictionlab_cli>"
-    FRICTIONLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}"
-    FRICTIONLAB_MPIEXEC_FLAGS="${FRICTIONLAB_MPIEXEC_FLAGS}"
-    FRICTIONLAB_MPIEXEC_IS_OPEN_MPI=${FRICTIONLAB_MPIEXEC_IS_OPEN_MPI})
+  target_link_libraries(frictionlab_mpi_tests PRIVATE frictionlab_mpi_launch)  # how to launch the program
   add_dependencies(frictionlab_mpi_tests frictionlab_cli)
   # In the sanitized build the ranks run without LeakSanitizer: Open MPI keeps
   # memory to the end in components it unloads before the leak check, whose
