@@ -33,7 +33,8 @@ int rank() {
 int main(int argc, char** argv) {
 #ifdef FRICTIONLAB_WITH_MPI
   const frictionlab::parallel::Session mpi(argc, argv);  // MPI only when a launcher started this process
-  if (mpi.size() > 1 && !(argc >= 2 && std::string(argv[1]) == "sweep")) {
+  // (--help and --version are answered by every rank.)
+  if (mpi.size() > 1 && argc >= 2 && argv[1][0] != '-' && std::string(argv[1]) != "sweep") {
     if (mpi.rank() == 0)
       std::cerr << "frictionlab: error: only 'sweep' spreads over the " << mpi.size()
                 << " ranks of an MPI job; run the other commands without mpirun\n";
