@@ -158,7 +158,7 @@ TEST(MpiSweep, JobsSharingOneCacheFolderComputeEachReferenceOnceAndLeaveNoTempor
   EXPECT_EQ(rows_without(c, {"wall_s", "wall_runs", "rank"}), serial_rows());
 }
 
-TEST(MpiSweep, BadInputIsReportedOnceAndOtherCommandsAreRefused) {
+TEST(MpiSweep, BadInputAndTheVersionAreReportedOnceAndOtherCommandsAreRefused) {
   Outcome o = run(mpirun(2), "sweep --masses -1 --out " + temp("sweep.csv"));
   EXPECT_EQ(o.exit_code, 2);
   const std::string error = "frictionlab: error:";
@@ -166,6 +166,13 @@ TEST(MpiSweep, BadInputIsReportedOnceAndOtherCommandsAreRefused) {
   ASSERT_NE(first, std::string::npos) << o.stderr_text;
   EXPECT_EQ(o.stderr_text.find(error, first + 1), std::string::npos) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("mass"), std::string::npos) << o.stderr_text;
+
+  // --version and --help: answered once, by rank 0.
+  o = run(mpirun(2), "--version");
+  EXPECT_EQ(o.exit_code, 0);
+  const std::size_t version = o.stdout_text.find("frictionlab ");
+  ASSERT_NE(version, std::string::npos) << o.stdout_text;
+  EXPECT_EQ(o.stdout_text.find("frictionlab ", version + 1), std::string::npos) << o.stdout_text;
 
   o = run(mpirun(2), "figure3 --no-plot --out-dir " + temp("figure3"));
   EXPECT_EQ(o.exit_code, 2);

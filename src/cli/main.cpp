@@ -33,7 +33,7 @@ int rank() {
 int main(int argc, char** argv) {
 #ifdef FRICTIONLAB_WITH_MPI
   const frictionlab::parallel::Session mpi(argc, argv);  // MPI only when a launcher started this process
-  // (--help and --version are answered by every rank.)
+  // (--help and --version are answered, by rank 0.)
   if (mpi.size() > 1 && argc >= 2 && argv[1][0] != '-' && std::string(argv[1]) != "sweep") {
     if (mpi.rank() == 0)
       std::cerr << "frictionlab: error: only 'sweep' spreads over the " << mpi.size()
@@ -60,11 +60,11 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     return status;
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return rank() == 0 ? app.exit(e) : 0;
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return rank() == 0 ? app.exit(e) : 0;
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return rank() == 0 ? app.exit(e) : 0;
   } catch (const CLI::RequiredError& e) {
     if (rank() == 0) std::cerr << app.help() << "frictionlab: error: a command is required\n";
     return 2;

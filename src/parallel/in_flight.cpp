@@ -73,7 +73,7 @@ extern "C" void died(int signal_number) {
   say(" (");
   say(name_of(signal_number));
   say(") while running");
-  say_in_flight();
+  say_in_flight();  // each line names its rank again: "rank R: case I of N (...)"
   ::signal(signal_number, SIG_DFL);
   ::raise(signal_number);
 }
@@ -83,8 +83,8 @@ extern "C" void stopped(int signal_number) {
   say_number(this_rank);
   say(" stopped by signal ");
   say_number(signal_number);
-  say(" (the launcher stops every rank when one dies; no output was written, the journal keeps the finished rows "
-      "for --resume); running then");
+  say(" (the launcher stops every rank when one dies or when it is interrupted; no output was written, the "
+      "journal keeps the finished rows for --resume); running then");
   say_in_flight();
   const struct sigaction& before = replaced[signal_number];
   if (!(before.sa_flags & SA_SIGINFO) && before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN) {
