@@ -305,11 +305,11 @@ void plan_remaining(SweepWork& work) {
     return at->second;
   };
   work.reference_of.assign(cases.size(), SweepWork::none);
-  work.true_response_of.assign(cases.size(), SweepWork::none);
+  work.second_order_reference_of.assign(cases.size(), SweepWork::none);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (work.done[i]) continue;
     work.reference_of[i] = want(cases[i].spec);
-    if (const std::optional<RunSpec> second = true_response_of(cases[i].spec)) work.true_response_of[i] = want(*second);
+    if (const std::optional<RunSpec> second = true_response_of(cases[i].spec)) work.second_order_reference_of[i] = want(*second);
   }
   // Then the cases, the costliest first (the longest fixed-step rungs), so
   // that no long case starts last and leaves the other jobs idle; rows stay in

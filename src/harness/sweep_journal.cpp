@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <utility>
 
 #include "frictionlab/parameters.hpp"
 
@@ -14,6 +15,15 @@ std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const Referen
   std::ostringstream s;
   s << "frictionlab sweep journal " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
   return s.str();
+}
+
+SweepRow row_written_elsewhere(const SweepCase& sweep_case, RunStatus status, std::string csv_line, int rank) {
+  SweepRow row;
+  row.sweep_case = sweep_case;
+  row.status = status;
+  row.csv_line = std::move(csv_line);
+  row.rank = rank;
+  return row;
 }
 
 namespace {
@@ -55,10 +65,7 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
         if (end != line.c_str() + tab || index >= cases.size() || done[index] ||
             !status_named(line.substr(tab + 1, second_tab - tab - 1), status))
           continue;
-        rows[index].sweep_case = cases[index];
-        rows[index].status = status;
-        rows[index].csv_line = line.substr(second_tab + 1);
-        rows[index].rank = -1;
+        rows[index] = row_written_elsewhere(cases[index], status, line.substr(second_tab + 1), -1);
         done[index] = 1;
         ++resumed_;
       }

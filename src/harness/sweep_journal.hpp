@@ -19,6 +19,11 @@ namespace frictionlab {
 // Names a sweep by its cases and reference settings: its journal's first line.
 std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache);
 
+// A row run elsewhere (read from a journal, or run by another MPI rank) as
+// the CSV line written there, with its status and the rank that ran it (-1:
+// a journal's, run by an earlier job).
+SweepRow row_written_elsewhere(const SweepCase& sweep_case, RunStatus status, std::string csv_line, int rank);
+
 class SweepJournal {
  public:
   // With resume, the rows of a journal of the same sweep at path are read

@@ -31,7 +31,7 @@ struct SweepWork {
   // Filled by plan_remaining, from done:
   std::vector<RunSpec> references;           // distinct, of the cases not done
   std::vector<std::size_t> reference_of;     // per case: its reference's index (none when done)
-  std::vector<std::size_t> true_response_of; // per first-order case: its second-order reference (or none)
+  std::vector<std::size_t> second_order_reference_of; // per first-order case: the second-order jack's (or none)
   std::vector<std::size_t> order;            // the cases not done, costliest first
   std::vector<double> cost;                  // per case: its estimated cost (fixed steps; adaptive 1e5)
 };

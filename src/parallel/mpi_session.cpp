@@ -53,7 +53,6 @@ Session::~Session() {
 
 int Session::rank() { return world_rank; }
 int Session::size() { return world_size; }
-int Session::ranks_on_node() { return node_size; }
 
 int cores_available() {
   const int node_cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -18,8 +18,6 @@ class Session {
   // Of MPI_COMM_WORLD; 0 and 1 when MPI is not initialised.
   static int rank();
   static int size();
-  // The ranks of this job on this node (1 without MPI).
-  static int ranks_on_node();
 };
 
 // The threads a rank runs by default: the cores it may run on (its affinity

@@ -178,7 +178,7 @@ class Coordinator {
       indices.push_back(i);
       batch_cost += work_.cost[i];
       if (ship)
-        for (std::size_t j : {work_.reference_of[i], work_.true_response_of[i]})
+        for (std::size_t j : {work_.reference_of[i], work_.second_order_reference_of[i]})
           if (j != SweepWork::none && !held_[rank][j]) {
             held_[rank][j] = 1;
             ship->push_back(j);
@@ -278,12 +278,8 @@ void serve_other_ranks(SweepWork& work, Runner& runner, Coordinator& ledger, con
     } else if (finished == Finished::sweep_cases) {
       for (std::uint64_t n = in.u64(); n > 0; --n) {
         const std::size_t i = in.u64();
-        SweepRow row;
-        row.sweep_case = work.plan.cases[i];
-        row.status = static_cast<RunStatus>(in.u8());
-        row.csv_line = in.text();
-        row.rank = source;
-        ledger.case_done(i, std::move(row));
+        const auto status = static_cast<RunStatus>(in.u8());
+        ledger.case_done(i, row_written_elsewhere(work.plan.cases[i], status, in.text(), source));
       }
     }
     std::vector<std::size_t> indices, ship;
