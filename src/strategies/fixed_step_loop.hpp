@@ -63,7 +63,16 @@ class FixedStepScheme {
 
  protected:
   static void forward_euler(std::size_t size, double h, const double* y, const double* dydt, double* y_next) {
-    for (std::size_t i = 0; i < size; ++i) y_next[i] = y[i] + h * dydt[i];
+    for (std::size_t i = 0; i < size; ++i) {
+      double next = y[i] + h * dydt[i];
+      // Kept scalar: the rates were just stored one double at a time, and a
+      // vectorised load of two of them cannot be forwarded from those stores
+      // (a stall of about 10 cycles, a sixth of the step: 27 -> 23 ns).
+#if defined(__GNUC__)
+      asm("" : "+x"(next));
+#endif
+      y_next[i] = next;
+    }
   }
   std::size_t size_ = 0;
 };
