@@ -14,6 +14,7 @@ add_executable(frictionlab_tests
   test_sweep.cpp
   test_karnopp_fixed.cpp
   test_dae_jacobian.cpp
+  test_rates_jacobian.cpp
   test_integrator_layer.cpp
   test_fixed_step_seam.cpp
   test_smooth_friction.cpp

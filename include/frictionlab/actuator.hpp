@@ -66,6 +66,10 @@ class Actuator final : public FrictionSystem {
   // times a run, and inlined they cost half as much (bench/bench_baselines.cpp).
   double active_force_N(Instant at, const double* y) const override;
   void rates(Instant at, const double* y, double friction_N, double* dydt) const override;
+  // Exact for the second-order jack off the model's kinks (the current at its
+  // limit, a closed orifice edge, the orifice's spool sign change under load);
+  // false elsewhere and for the first-order jack, whose speed is algebraic.
+  bool rates_jacobian(Instant at, const double* y, double* jacobian_column_major) const override;
   // u - limit and u + limit, u the servo-amplifier output before saturation.
   std::size_t kink_count() const override { return 2; }
   void kink_values(Instant at, const double* y, double friction_N, double* out) const override;

@@ -10,19 +10,26 @@
 
 namespace frictionlab {
 
-// Jacobian of rates() with the friction force held at +FDJ (slip forward), by
+// Jacobian of rates() with the friction force held at +FDJ (slip forward): the
+// system's own where it gives one (FrictionSystem::rates_jacobian), else by
 // central differences scaled to each state's typical size.
 Eigen::MatrixXd slip_jacobian(const FrictionSystem& system, Instant at, const double* y);
+// Always by central differences (to check a system's own against).
+Eigen::MatrixXd slip_jacobian_by_differences(const FrictionSystem& system, Instant at, const double* y);
 
 // The same Jacobian for a caller in a time loop (an implicit fixed-step
 // scheme): its work space is kept, so no step allocates. One system per object.
 class SlipJacobian {
  public:
   const Eigen::MatrixXd& operator()(const FrictionSystem& system, Instant at, const double* y);
+  const Eigen::MatrixXd& by_differences(const FrictionSystem& system, Instant at, const double* y);
+  // The last Jacobian was the system's own (no rates() evaluation spent on it).
+  bool was_exact() const { return exact_; }
 
  private:
   std::vector<double> scales_, probe_, plus_, minus_;
   Eigen::MatrixXd jacobian_;
+  bool exact_ = false;
 };
 
 struct StepBound {

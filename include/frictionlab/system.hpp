@@ -60,6 +60,13 @@ class FrictionSystem {
   // All state derivatives with the friction force FF applied.
   virtual void rates(Instant at, const double* y, double friction_N, double* dydt) const = 0;
 
+  // d rates / dy with the friction force held fixed, column-major n x n,
+  // where the system can give it exactly; false lets the caller take central
+  // differences (linearisation.hpp), as it must at a kink of the model.
+  virtual bool rates_jacobian(Instant /*at*/, const double* /*y*/, double* /*jacobian_column_major*/) const {
+    return false;
+  }
+
   // Kinks: functions whose zero crossings are corners of the right-hand side
   // inside one friction mode (the current saturation). An event-driven solver
   // stops there so each integrated segment is smooth.

@@ -163,6 +163,59 @@ double Actuator::flow_pressure_derivative(double spool_m, double load_pressure_P
   return -p_.flow_gain_m2_per_s * std::abs(spool_m) / (2.0 * p_.supply_pressure_Pa * std::sqrt(opening)) - gl_;
 }
 
+bool Actuator::rates_jacobian(Instant at, const double* y, double* jacobian) const {
+  if (model_ != JackModel::second_order) return false;
+  const ActuatorLayout& l = layout_;
+  const double spool = y[l.spool_m];
+  const double v = y[l.velocity_m_per_s];
+  const double pressure = load_pressure_Pa(y, v);
+  const double u = unsaturated_current_A(at, y, v);
+  if (std::abs(u) == p_.current_limit_A) return false;
+  // The orifice law's corners: its square root at a closed edge, and the
+  // spool's sign change under a load pressure (the edge in use switches).
+  const double dq_dspool = flow_spool_derivative(spool, pressure);
+  const double dq_dpressure = flow_pressure_derivative(spool, pressure);
+  if (std::isnan(dq_dspool) || std::isnan(dq_dpressure)) return false;
+  if (p_.flow_law == FlowLaw::orifice && spool == 0.0 && pressure != 0.0) return false;
+
+  const std::size_t n = state_size();
+  std::fill(jacobian, jacobian + n * n, 0.0);
+  auto J = [&](int row, int column) -> double& {
+    return jacobian[static_cast<std::size_t>(row) + static_cast<std::size_t>(column) * n];
+  };
+  const double w = p_.servovalve_natural_frequency_rad_s;
+  J(l.spool_m, l.spool_velocity_m_per_s) = 1.0;
+  J(l.spool_velocity_m_per_s, l.spool_m) = -w * w;
+  J(l.spool_velocity_m_per_s, l.spool_velocity_m_per_s) = -2.0 * p_.servovalve_damping * w;
+  // The current is linear in (x, v, z) below its limit and constant beyond.
+  if (std::abs(u) < p_.current_limit_A) {
+    const double servo = w * w * p_.servovalve_gain_m_per_A;
+    J(l.spool_velocity_m_per_s, l.position_m) = -servo * p_.amplifier_gain_A_per_m;
+    J(l.spool_velocity_m_per_s, l.velocity_m_per_s) = -servo * p_.derivative_gain_A_s_per_m;
+    if (l.error_integral_m_s >= 0) J(l.spool_velocity_m_per_s, l.error_integral_m_s) = servo * p_.integral_gain_A_per_m_s;
+  }
+  if (l.error_integral_m_s >= 0) J(l.error_integral_m_s, l.position_m) = -1.0;
+  J(l.position_m, l.velocity_m_per_s) = 1.0;
+
+  // M v' = A P - FR(t, x) - CJ v - FF, with P a state (compressible oil) or
+  // the root of Q(xs, P) = A v (incompressible).
+  const double area = p_.piston_area_m2, mass = p_.jack_mass_kg;
+  J(l.velocity_m_per_s, l.position_m) = -p_.load_stiffness_N_per_m / mass;
+  J(l.velocity_m_per_s, l.velocity_m_per_s) = -p_.viscous_coefficient_N_s_per_m / mass;
+  if (incompressible_) {
+    J(l.velocity_m_per_s, l.spool_m) = area * (-dq_dspool / dq_dpressure) / mass;
+    J(l.velocity_m_per_s, l.velocity_m_per_s) += area * (area / dq_dpressure) / mass;
+  } else {
+    const int P = l.load_pressure_Pa;
+    const double oil = 4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3;
+    J(l.velocity_m_per_s, P) = area / mass;
+    J(P, l.spool_m) = oil * dq_dspool;
+    J(P, P) = oil * dq_dpressure;
+    J(P, l.velocity_m_per_s) = -oil * area;
+  }
+  return true;
+}
+
 void Actuator::kink_values(Instant at, const double* y, double friction_N, double* out) const {
   const double v = model_ == JackModel::second_order ? y[layout_.velocity_m_per_s]
                                                      : (active_force_N(at, y) - friction_N) / ceq_;

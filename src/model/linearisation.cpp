@@ -12,7 +12,20 @@ Eigen::MatrixXd slip_jacobian(const FrictionSystem& system, Instant at, const do
   return jacobian(system, at, y);
 }
 
+Eigen::MatrixXd slip_jacobian_by_differences(const FrictionSystem& system, Instant at, const double* y) {
+  SlipJacobian jacobian;
+  return jacobian.by_differences(system, at, y);
+}
+
 const Eigen::MatrixXd& SlipJacobian::operator()(const FrictionSystem& system, Instant at, const double* y) {
+  const auto n = static_cast<Eigen::Index>(system.state_size());
+  jacobian_.resize(n, n);  // (nothing to do after the first call)
+  exact_ = system.rates_jacobian(at, y, jacobian_.data());
+  return exact_ ? jacobian_ : by_differences(system, at, y);
+}
+
+const Eigen::MatrixXd& SlipJacobian::by_differences(const FrictionSystem& system, Instant at, const double* y) {
+  exact_ = false;
   const std::size_t n = system.state_size();
   if (scales_.size() != n) {
     scales_ = system.state_scales();

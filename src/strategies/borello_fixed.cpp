@@ -61,7 +61,7 @@ class BorelloScheme final : public FixedStepScheme {
 
   template <class System>
   void advance(const System& system, Instant, double h, const double* y, const double* dydt,
-               FrictionDecision&, double* y_next, long&) {
+               FrictionDecision&, double* y_next, SolverStats&) {
     forward_euler(size_, h, y, dydt, y_next);
     if (!system.has_inertia()) return;
     // Borello's zero-crossing reset: a slip speed that changes sign (or reaches

@@ -48,10 +48,11 @@ class FixedStepScheme {
   // The state at the end of a step of length h (the last step is shorter),
   // before the stroke clamp: forward Euler unless the scheme hides this with
   // its own (an implicit scheme solves its update there, with
-  // linearisation.hpp's local Jacobian, and may revise the decision it reports).
+  // linearisation.hpp's local Jacobian, and may revise the decision it reports;
+  // it counts its evaluations in stats).
   template <class System>
   void advance(const System& /*system*/, Instant, double h, const double* y, const double* dydt,
-               FrictionDecision& /*decision*/, double* y_next, long& /*rhs_evals*/) {
+               FrictionDecision& /*decision*/, double* y_next, SolverStats& /*stats*/) {
     forward_euler(size_, h, y, dydt, y_next);
   }
   // Explicit schemes get the forward-Euler stability check (and its warning).
@@ -153,7 +154,7 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
 
     const double t_next = k + 1 == step_count ? t_end : static_cast<double>(k + 1) * h;
     const double hk = t_next - t;
-    scheme.advance(system, at, hk, y.data(), dydt.data(), decision, y_next.data(), result.stats.rhs_evals);
+    scheme.advance(system, at, hk, y.data(), dydt.data(), decision, y_next.data(), result.stats);
     log_mode_change();  // after the update, which an implicit scheme may revise the decision in
 
     at_stop = std::abs(y_next[ix]) >= stroke;

@@ -53,9 +53,24 @@ class KikuuweScheme final : public FixedStepScheme {
   bool explicit_update() const { return false; }
 
   template <class System>
-  void advance(const System& system, Instant at, double h, const double* y, const double*,
-               FrictionDecision& decision, double* y_next, long& rhs_evals) {
-    const std::size_t n = system.state_size();
+  void advance(const System& system, Instant at, double h, const double* y, const double* dydt,
+               FrictionDecision& decision, double* y_next, SolverStats& stats) {
+    // The actuator's usual sizes with the order known when compiling, so the
+    // matrix loops unroll; the arithmetic is the same either way.
+    switch (system.state_size()) {
+      case 4: return advance_sized<4>(system, at, h, y, dydt, decision, y_next, stats);
+      case 5: return advance_sized<5>(system, at, h, y, dydt, decision, y_next, stats);
+      case 6: return advance_sized<6>(system, at, h, y, dydt, decision, y_next, stats);
+      default: return advance_sized<0>(system, at, h, y, dydt, decision, y_next, stats);
+    }
+  }
+
+ private:
+  // Size: the state's size, or 0 when it is only known at run time.
+  template <std::size_t Size, class System>
+  void advance_sized(const System& system, Instant at, double h, const double* y, const double*,
+                     FrictionDecision& decision, double* y_next, SolverStats& stats) {
+    const std::size_t n = Size != 0 ? Size : system.state_size();
     const std::size_t iv = system.velocity_index(), ix = system.position_index();
     const CoulombFriction coulomb = system.friction();
     const double surface = system.surface_velocity_m_per_s();
@@ -70,13 +85,18 @@ class KikuuweScheme final : public FixedStepScheme {
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i)
         iteration_[i + j * n] = -h * jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) + (i == j ? 1.0 : 0.0);
-    lu_.factor(iteration_, n);
+    lu_.factor<Size>(iteration_, n);
     for (std::size_t i = 0; i < n; ++i) c_[i] = h * (c_[i] - a_[i]), a_[i] *= h;
-    lu_.solve(a_.data());
-    lu_.solve(c_.data());
+    lu_.solve<Size>(a_.data());
+    lu_.solve<Size>(c_.data());
     const std::vector<double>& a = a_;
     const std::vector<double>& c = c_;
-    rhs_evals += 2 + 2 * static_cast<long>(n);  // f(y, 0), f(y, 1), the central-difference Jacobian
+    stats.rhs_evals += 2;  // f(y, 0), f(y, 1)
+    ++stats.jacobian_evals;
+    if (!jacobian_.was_exact()) {  // central differences
+      stats.rhs_evals += 2 * static_cast<long>(n);
+      stats.rhs_evals_jacobian += 2 * static_cast<long>(n);
+    }
 
     const double slip = y[iv] - surface;
     const double holding = -(slip + a[iv]) / c[iv];  // FF*: the force that stops it in this step
@@ -101,7 +121,6 @@ class KikuuweScheme final : public FixedStepScheme {
     decision = {friction, y_next[iv], mode};
   }
 
- private:
   bool at_stop_ = false;
   SlipJacobian jacobian_;
   std::vector<double> a_, c_;  // h f(y, 0) then its solve; likewise for h df/dFF
