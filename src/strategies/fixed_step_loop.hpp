@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -112,24 +113,38 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
   const double steps_needed = fixed_step_count(t_end, h, max_work_steps);
   const long step_count = std::max(1L, static_cast<long>(steps_needed));
   const std::vector<long> jump_steps = fixed_step::corner_steps(system, h, steps_needed);
+  // What the hot loop compares each step is held in locals (the next corner's
+  // step, the next output time; past the last, beyond any), so that it does
+  // not reread the vectors after every call the compiler cannot see through.
+  constexpr long no_more_corners = std::numeric_limits<long>::max();
   std::size_t jumps_passed = 0;
+  long next_jump_step = jump_steps.empty() ? no_more_corners : jump_steps[0];
 
-  const std::vector<double>& wanted = observer.output_times();
+  const std::vector<double> wanted = observer.output_times();
   const bool every_step = wanted.empty();
   std::size_t next_output = 0;
+  const double no_more_outputs = std::numeric_limits<double>::infinity();
+  double next_output_s = wanted.empty() ? no_more_outputs : wanted[0];
 
-  std::vector<double> y(n), y_next(n), dydt(n, 0.0), y_out(n);
-  system.initial_state(y.data());
-  scheme.initial_owned_state(y.data() + system.state_size());
+  std::vector<double> y_storage(n), y_next_storage(n), dydt_storage(n, 0.0), y_out(n);
+  double* y = y_storage.data();
+  double* y_next = y_next_storage.data();
+  double* const dydt = dydt_storage.data();
+  system.initial_state(y);
+  scheme.initial_owned_state(y + system.state_size());
   bool at_stop = false;
   FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k = 0
+  double t = 0.0;
 
   for (long k = 0; k <= step_count; ++k) {
-    const double t = k == step_count ? t_end : static_cast<double>(k) * h;
-    while (jumps_passed < jump_steps.size() && k >= jump_steps[jumps_passed]) ++jumps_passed;
+    if (k == step_count) t = t_end;
+    while (k >= next_jump_step) {
+      ++jumps_passed;
+      next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
+    }
     const Instant at{t, static_cast<int>(jumps_passed)};
 
-    FrictionDecision decision = scheme.decide(system, at, y.data(), at_stop, dydt.data(), result.stats.rhs_evals);
+    FrictionDecision decision = scheme.decide(system, at, y, at_stop, dydt, result.stats.rhs_evals);
 
     // The mode at t = 0 is the initial condition, not an event.
     auto log_mode_change = [&] {
@@ -145,8 +160,8 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
     if (k == step_count) {
       log_mode_change();
       if (every_step || next_output < wanted.size())
-        observer.record({t, y.data(), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
-      result.final_state = y;
+        observer.record({t, y, n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+      result.final_state.assign(y, y + n);
       result.final_velocity_m_per_s = decision.velocity_m_per_s;
       result.final_mode = decision.mode;
       break;
@@ -154,7 +169,7 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
 
     const double t_next = k + 1 == step_count ? t_end : static_cast<double>(k + 1) * h;
     const double hk = t_next - t;
-    scheme.advance(system, at, hk, y.data(), dydt.data(), decision, y_next.data(), result.stats);
+    scheme.advance(system, at, hk, y, dydt, decision, y_next, result.stats);
     log_mode_change();  // after the update, which an implicit scheme may revise the decision in
 
     at_stop = std::abs(y_next[ix]) >= stroke;
@@ -167,23 +182,28 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
     }
     scheme.end_step(decision, clamped_into_stop);
     // A non-finite state is a failure, never a result (beyond the bound: the scheme diverged).
-    for (std::size_t i = 0; i < n; ++i)
-      if (!std::isfinite(y_next[i]))
-        throw fixed_step::non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
+    // (The sum is finite unless a state is not, or all are near the largest double.)
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += y_next[i];
+    if (!std::isfinite(sum))
+      for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(y_next[i]))
+          throw fixed_step::non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
 
     if (every_step) {
-      observer.record({t, y.data(), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+      observer.record({t, y, n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
     } else {
       // The scheme's own interpolant: states move linearly across a step; the
       // first-order speed and the friction force are constant over it.
-      for (; next_output < wanted.size() && wanted[next_output] < t_next; ++next_output) {
-        const double theta = (wanted[next_output] - t) / hk;
+      for (; next_output_s < t_next; next_output_s = ++next_output < wanted.size() ? wanted[next_output] : no_more_outputs) {
+        const double theta = (next_output_s - t) / hk;
         for (std::size_t i = 0; i < n; ++i) y_out[i] = y[i] + theta * (y_next[i] - y[i]);
         const double v_out = second_order ? y_out[iv] : decision.velocity_m_per_s;
-        observer.record({wanted[next_output], y_out.data(), n, v_out, decision.mode, decision.friction_N});
+        observer.record({next_output_s, y_out.data(), n, v_out, decision.mode, decision.friction_N});
       }
     }
-    y.swap(y_next);
+    std::swap(y, y_next);
+    t = t_next;
     ++result.stats.steps;
   }
   return result;
