@@ -6,7 +6,9 @@
 #include "frictionlab/figure3.hpp"
 #include "frictionlab/strategy.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace frictionlab;
 
@@ -42,13 +44,29 @@ BENCHMARK(BM_EventDrivenActuator)
     ->ArgsProduct({{100, 1000, 1000000}, {8, 10}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
+// The six curves at rtol = atol = 10^-range(0) (10: the default); max_diff_m is
+// their largest difference from the same curves at 1e-13, the issue's "tight
+// reference", so the time and the accuracy bought with it are read together.
 void BM_Figure3WholeRun(benchmark::State& state) {
   Figure3Spec spec;
+  spec.settings.rtol = spec.settings.atol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  std::vector<Figure3Curve> curves;
   for (auto _ : state) {
-    auto curves = run_figure3(spec, nullptr);
+    curves = run_figure3(spec, nullptr);
     benchmark::DoNotOptimize(curves.data());
   }
+  Figure3Spec tight;
+  tight.settings.rtol = tight.settings.atol = 1e-13;
+  const std::vector<Figure3Curve> reference = run_figure3(tight, nullptr);
+  double max_diff_m = 0.0;
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const std::vector<double> x = curves[c].outcome.trajectory.positions();
+    const std::vector<double> x_ref = reference[c].outcome.trajectory.positions();
+    if (x.size() != x_ref.size()) state.SkipWithError("the curves' grids differ");
+    for (std::size_t i = 0; i < x.size() && i < x_ref.size(); ++i) max_diff_m = std::max(max_diff_m, std::abs(x[i] - x_ref[i]));
+  }
+  state.counters["max_diff_m"] = max_diff_m;
 }
-BENCHMARK(BM_Figure3WholeRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Figure3WholeRun)->Arg(10)->Arg(9)->Unit(benchmark::kMillisecond);
 
 }  // namespace
