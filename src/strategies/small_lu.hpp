@@ -11,6 +11,17 @@
 #include <utility>
 #include <vector>
 
+// Full unrolling at a size known when compiling: the indices become constants,
+// so the compiler keeps the matrix in registers instead of reloading it after
+// every store into the same array.
+#if defined(__GNUC__) && !defined(__clang__)
+#define FRICTIONLAB_UNROLL _Pragma("GCC unroll 8")
+#elif defined(__clang__)
+#define FRICTIONLAB_UNROLL _Pragma("unroll 8")
+#else
+#define FRICTIONLAB_UNROLL
+#endif
+
 namespace frictionlab {
 
 // Sizes: Size is the matrix's order where it is known when compiling (the
@@ -37,30 +48,45 @@ class SmallLu {
   template <std::size_t Size>
   static void factor_in_place(double* a, std::size_t* pivots, std::size_t runtime_n) {
     const std::size_t n = Size != 0 ? Size : runtime_n;
+    FRICTIONLAB_UNROLL
     for (std::size_t k = 0; k < n; ++k) {
       std::size_t pivot = k;
       double biggest = std::abs(a[k + k * n]);
+      FRICTIONLAB_UNROLL
       for (std::size_t i = k + 1; i < n; ++i)
         if (std::abs(a[i + k * n]) > biggest) biggest = std::abs(a[i + k * n]), pivot = i;
       pivots[k] = pivot;
       if (biggest != 0.0) {
-        if (pivot != k)
+        if (pivot != k) {
+          FRICTIONLAB_UNROLL
           for (std::size_t j = 0; j < n; ++j) std::swap(a[k + j * n], a[pivot + j * n]);
+        }
+        FRICTIONLAB_UNROLL
         for (std::size_t i = k + 1; i < n; ++i) a[i + k * n] /= a[k + k * n];
       }
-      for (std::size_t j = k + 1; j < n; ++j)
+      FRICTIONLAB_UNROLL
+      for (std::size_t j = k + 1; j < n; ++j) {
+        FRICTIONLAB_UNROLL
         for (std::size_t i = k + 1; i < n; ++i) a[i + j * n] -= a[i + k * n] * a[k + j * n];
+      }
     }
   }
 
   template <std::size_t Size>
   static void solve_in_place(const double* a, const std::size_t* pivots, std::size_t runtime_n, double* b) {
     const std::size_t n = Size != 0 ? Size : runtime_n;
+    FRICTIONLAB_UNROLL
     for (std::size_t k = 0; k < n; ++k) std::swap(b[k], b[pivots[k]]);
-    for (std::size_t k = 0; k < n; ++k)  // L, unit diagonal
+    FRICTIONLAB_UNROLL
+    for (std::size_t k = 0; k < n; ++k) {  // L, unit diagonal
+      FRICTIONLAB_UNROLL
       for (std::size_t i = k + 1; i < n; ++i) b[i] -= b[k] * a[i + k * n];
-    for (std::size_t k = n; k-- > 0;) {  // U
+    }
+    FRICTIONLAB_UNROLL
+    for (std::size_t r = 0; r < n; ++r) {  // U, from the last row up
+      const std::size_t k = n - 1 - r;
       b[k] /= a[k + k * n];
+      FRICTIONLAB_UNROLL
       for (std::size_t i = 0; i < k; ++i) b[i] -= b[k] * a[i + k * n];
     }
   }
