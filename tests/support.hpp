@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "frictionlab/observer.hpp"
@@ -15,14 +18,52 @@
 
 namespace frictionlab::testing {
 
+// Removes a test's scratch files once it has passed (a failed test's are left
+// for a look), so that runs of the suite do not pile up files: every entry of
+// the temporary folder named with the test's prefix, the program's own side
+// files (a sweep's JSON beside its CSV) included.
+class ScratchRemover : public ::testing::EmptyTestEventListener {
+ public:
+  void add_prefix(const std::string& prefix) {
+    if (std::find(prefixes_.begin(), prefixes_.end(), prefix) == prefixes_.end()) prefixes_.push_back(prefix);
+  }
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (!prefixes_.empty() && info.result() != nullptr && info.result()->Passed()) {
+      std::error_code ignored;
+      for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir(), ignored)) {
+        const std::string name = entry.path().filename().string();
+        for (const std::string& prefix : prefixes_)
+          if (name.rfind(prefix, 0) == 0) std::filesystem::remove_all(entry.path(), ignored);
+      }
+    }
+    prefixes_.clear();
+  }
+
+ private:
+  std::vector<std::string> prefixes_;
+};
+
+inline ScratchRemover& scratch_remover() {
+  // Owned by googletest's listener list once appended.
+  static ScratchRemover* remover = [] {
+    auto* created = new ScratchRemover;
+    ::testing::UnitTest::GetInstance()->listeners().Append(created);
+    return created;
+  }();
+  return *remover;
+}
+
 // A scratch path of the running test, unique per test and per process, so that
-// ctest -j and two runs of the suite on one machine never share a file.
+// ctest -j and two runs of the suite on one machine never share a file;
+// removed (with whatever the test put under it) when the test passes.
 inline std::string temp(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string tag = std::string(info->test_suite_name()) + "." + info->name();
   for (char& c : tag)
     if (c == '/') c = '_';
-  return ::testing::TempDir() + tag + "." + std::to_string(::getpid()) + "." + name;
+  const std::string prefix = tag + "." + std::to_string(::getpid()) + ".";
+  scratch_remover().add_prefix(prefix);
+  return ::testing::TempDir() + prefix + name;
 }
 
 // Tolerances of the adaptive methods: rtol, and the atol fraction alike.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "frictionlab/actuator.hpp"
+#include "frictionlab/oscillator.hpp"
 #include "support.hpp"
 
 using namespace frictionlab;
@@ -68,4 +69,24 @@ TEST(KikuuweFixed, RefusesTheFirstOrderModelNamingTheMethodsThatRunIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("borello-fixed"), std::string::npos);
   }
+}
+
+TEST(KikuuweFixed, CountsItsJacobianAndTheRightHandSidesOfTheDifferencesWhereItNeedsThem) {
+  // The actuator gives its exact Jacobian: two right-hand sides (f(y, 0) and
+  // f(y, 1)) and one Jacobian a step.
+  ActuatorParameters p;
+  p.t_end_s = 0.01;
+  const Actuator actuator(p, JackModel::second_order);
+  const SolverStats exact = run(*kikuuwe(1e-4), actuator, 1e-3).result.stats;
+  EXPECT_EQ(exact.steps, 100);
+  EXPECT_EQ(exact.jacobian_evals, exact.steps);
+  EXPECT_EQ(exact.rhs_evals, 2 * exact.steps);
+  EXPECT_EQ(exact.rhs_evals_jacobian, 0);
+  // The oscillator has none: central differences, 2n more a step, counted as the Jacobian's.
+  const Oscillator oscillator{OscillatorParameters{}};
+  const SolverStats differences = run(*kikuuwe(1e-4), oscillator, 1e-3).result.stats;
+  const long n = static_cast<long>(oscillator.state_size());
+  EXPECT_EQ(differences.jacobian_evals, differences.steps);
+  EXPECT_EQ(differences.rhs_evals_jacobian, 2 * n * differences.steps);
+  EXPECT_EQ(differences.rhs_evals, (2 + 2 * n) * differences.steps);
 }

@@ -43,7 +43,10 @@ const std::string& serial_rows() {
     const std::string out = ::testing::TempDir() + "mpi_serial." + std::to_string(::getpid()) + ".csv";
     const Outcome o = run("", kSweep + " --jobs 2 --out " + out);
     EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
-    return rows_without(out, {"wall_s", "wall_runs"});
+    const std::string rows_read = rows_without(out, {"wall_s", "wall_runs"});
+    std::filesystem::remove(out);
+    std::filesystem::remove(out.substr(0, out.size() - 4) + ".json");
+    return rows_read;
   }();
   return rows;
 }
