@@ -6,6 +6,7 @@
 #include <random>
 
 #include "frictionlab/actuator.hpp"
+#include "jacobian_cases.hpp"
 
 using namespace frictionlab;
 
@@ -60,10 +61,7 @@ void expect_matches_differences(const ActuatorParameters& p, bool stuck, const c
 }  // namespace
 
 TEST(DaeJacobian, MatchesDifferencesForTheLinearLawInSlipAndStuck) {
-  ActuatorParameters p;
-  p.integral_gain_A_per_m_s = 5.0;
-  p.derivative_gain_A_s_per_m = 0.01;
-  p.load_stiffness_N_per_m = 2e4;
+  ActuatorParameters p = frictionlab::testing::every_linear_term();
   expect_matches_differences(p, false, "linear slip");
   expect_matches_differences(p, true, "linear stuck");
   p.jack_mass_kg = 0.0;

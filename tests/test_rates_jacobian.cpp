@@ -8,6 +8,7 @@
 #include <random>
 
 #include "frictionlab/actuator.hpp"
+#include "jacobian_cases.hpp"
 #include "frictionlab/linearisation.hpp"
 
 using namespace frictionlab;
@@ -51,10 +52,7 @@ int expect_matches_differences(const ActuatorParameters& p, double distance_from
 }  // namespace
 
 TEST(RatesJacobian, MatchesDifferencesForTheLinearLawWithTheCurrentFreeOrSaturated) {
-  ActuatorParameters p;
-  p.integral_gain_A_per_m_s = 5.0;
-  p.derivative_gain_A_s_per_m = 0.01;
-  p.load_stiffness_N_per_m = 2e4;
+  const ActuatorParameters p = frictionlab::testing::every_linear_term();
   // 1e-4 m from the command the current is below its limit, 0.1 m away beyond it.
   EXPECT_EQ(expect_matches_differences(p, 1e-4, "linear, current free"), 20);
   EXPECT_EQ(expect_matches_differences(p, 0.1, "linear, current saturated"), 20);
