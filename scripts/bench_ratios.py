@@ -50,13 +50,19 @@ def main():
                 print(f"| {int(args[0]) / 1000:g} | 1e-{args[1]} | {fine['real_time'] / one['real_time']:.2f} |")
     bare = m.get("BM_BareBorelloPerStep")
     lib = m.get("BM_BorelloFixedPerStep/2")
+    # The per-step counters are rates inverted: seconds a step in the JSON.
     if bare and lib:
         print()
-        print(f"borello-fixed {lib['ns_per_step']:.1f} ns a step, bare loop {bare['ns_per_step']:.1f} ns: "
+        print(f"borello-fixed {lib['ns_per_step'] * 1e9:.1f} ns a step, bare loop {bare['ns_per_step'] * 1e9:.1f} ns: "
               f"{lib['ns_per_step'] / bare['ns_per_step']:.2f}x")
-    fig = m.get("BM_Figure3WholeRun")
-    if fig:
-        print(f"Figure 3, six curves in one process: {fig['real_time']:.1f} ms")
+    implicit = m.get("BM_KikuuweFixedPerStep/2")
+    if implicit:
+        print(f"kikuuwe-fixed {implicit['ns_per_step'] * 1e9:.1f} ns a step")
+    for digits in ("10", "9"):
+        fig = m.get("BM_Figure3WholeRun/" + digits)
+        if fig:
+            print(f"Figure 3 at rtol 1e-{digits}, six curves in one process: {fig['real_time']:.1f} ms, "
+                  f"{fig['max_diff_m']:.2g} m from the curves at 1e-13")
 
 
 if __name__ == "__main__":
