@@ -129,8 +129,7 @@ void TrajectoryRecorder::begin(const StateLayout& layout) {
 }
 
 void TrajectoryRecorder::record(const Sample& sample) {
-  rows.push_back(Row{sample.t_s, StateValues(sample.state, sample.state_size),
-                  sample.velocity_m_per_s, sample.mode, sample.friction_N});
+  rows.emplace_back(sample);
 }
 
 }  // namespace frictionlab
