@@ -78,15 +78,17 @@ ON_FIGURE3_GRIDS(BM_BareCvodeLoop);
 ON_FIGURE3_GRIDS(BM_EventCvodeOnGrid);
 ON_FIGURE3_GRIDS(BM_EventIdaOnGrid);
 
-// Per step at 10 kg, h = 1e-5 s (60000 steps), one output point.
-void BM_BareBorelloPerStep(benchmark::State& state) {
+// Per step at 10 kg, h = 1e-5 s (60000 steps), one output point; each loop
+// checked against borello-fixed's final state, bit for bit.
+using BareLoop = std::vector<double> (*)(const baseline::BareActuator&, double, long&);
+void bare_borello_per_step(benchmark::State& state, BareLoop loop) {
   ActuatorParameters p;
   p.jack_mass_kg = 10.0;
   const baseline::BareActuator plant(p);
   long steps = 0, total = 0;
   std::vector<double> final_state;
   for (auto _ : state) {
-    final_state = baseline::bare_borello_fixed(plant, 1e-5, steps);
+    final_state = loop(plant, 1e-5, steps);
     total += steps;
     benchmark::DoNotOptimize(final_state.data());
   }
@@ -99,6 +101,11 @@ void BM_BareBorelloPerStep(benchmark::State& state) {
   state.counters["ns_per_step"] =
       benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+void BM_BareBorelloPerStep(benchmark::State& state) { bare_borello_per_step(state, baseline::bare_borello_fixed); }
 BENCHMARK(BM_BareBorelloPerStep)->Unit(benchmark::kMillisecond);
+void BM_BareBorelloThroughMemoryPerStep(benchmark::State& state) {
+  bare_borello_per_step(state, baseline::bare_borello_fixed_through_memory);
+}
+BENCHMARK(BM_BareBorelloThroughMemoryPerStep)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -55,6 +55,10 @@ def main():
         print()
         print(f"borello-fixed {lib['ns_per_step'] * 1e9:.1f} ns a step, bare loop {bare['ns_per_step'] * 1e9:.1f} ns: "
               f"{lib['ns_per_step'] / bare['ns_per_step']:.2f}x")
+    through_memory = m.get("BM_BareBorelloThroughMemoryPerStep")
+    if bare and through_memory:
+        print(f"bare loop with its state through a run-time layout: {through_memory['ns_per_step'] * 1e9:.1f} ns "
+              f"({through_memory['ns_per_step'] / bare['ns_per_step']:.2f}x the bare loop)")
     implicit = m.get("BM_KikuuweFixedPerStep/2")
     if implicit:
         print(f"kikuuwe-fixed {implicit['ns_per_step'] * 1e9:.1f} ns a step")
