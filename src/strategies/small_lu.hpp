@@ -14,10 +14,10 @@
 // Full unrolling at a size known when compiling: the indices become constants,
 // so the compiler keeps the matrix in registers instead of reloading it after
 // every store into the same array.
+// (GCC only: clang unrolls such short constant loops by itself, and warns
+// where the pragma meets the run-time size.)
 #if defined(__GNUC__) && !defined(__clang__)
 #define FRICTIONLAB_UNROLL _Pragma("GCC unroll 8")
-#elif defined(__clang__)
-#define FRICTIONLAB_UNROLL _Pragma("unroll 8")
 #else
 #define FRICTIONLAB_UNROLL
 #endif
