@@ -97,6 +97,13 @@ class Actuator final : public FrictionSystem {
   // rows, shared by the ODE form (rates) and the DAE form (its residual).
   void signal_chain_rates(Instant at, const double* y, double velocity_m_per_s, double load_pressure_Pa,
                           double* dydt) const;
+  // Their derivatives with respect to the state, likewise the one
+  // transcription, shared by rates_jacobian and the DAE form's iteration
+  // matrix: set(row, column, value) receives each entry that is not zero.
+  // current_free: the current is below its limit (beyond it, constant);
+  // dq_dspool, dq_dpressure: the flow law's derivatives at the point.
+  template <class Set>
+  void signal_chain_jacobian(bool current_free, double dq_dspool, double dq_dpressure, Set&& set) const;
   double load_N(Instant at, double position_m) const;  // FR
 
  private:
@@ -169,6 +176,30 @@ inline void Actuator::signal_chain_rates(Instant at, const double* y, double v, 
   if (layout_.load_pressure_Pa >= 0)
     dydt[layout_.load_pressure_Pa] =
         4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3 * (flow_m3_per_s(spool, pressure) - p_.piston_area_m2 * v);
+}
+
+template <class Set>
+void Actuator::signal_chain_jacobian(bool current_free, double dq_dspool, double dq_dpressure, Set&& set) const {
+  const ActuatorLayout& l = layout_;
+  const double w = p_.servovalve_natural_frequency_rad_s;
+  set(l.spool_m, l.spool_velocity_m_per_s, 1.0);
+  set(l.spool_velocity_m_per_s, l.spool_m, -w * w);
+  set(l.spool_velocity_m_per_s, l.spool_velocity_m_per_s, -2.0 * p_.servovalve_damping * w);
+  // The current is linear in (x, v, z) below its limit and constant beyond.
+  if (current_free) {
+    const double servo = w * w * p_.servovalve_gain_m_per_A;
+    set(l.spool_velocity_m_per_s, l.position_m, -servo * p_.amplifier_gain_A_per_m);
+    set(l.spool_velocity_m_per_s, l.velocity_m_per_s, -servo * p_.derivative_gain_A_s_per_m);
+    if (l.error_integral_m_s >= 0) set(l.spool_velocity_m_per_s, l.error_integral_m_s, servo * p_.integral_gain_A_per_m_s);
+  }
+  if (l.error_integral_m_s >= 0) set(l.error_integral_m_s, l.position_m, -1.0);
+  if (l.load_pressure_Pa >= 0) {
+    const int pressure = l.load_pressure_Pa;
+    const double oil = 4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3;
+    set(pressure, l.spool_m, oil * dq_dspool);
+    set(pressure, pressure, oil * dq_dpressure);
+    set(pressure, l.velocity_m_per_s, -oil * p_.piston_area_m2);
+  }
 }
 
 inline void Actuator::rates(Instant at, const double* y, double friction_N, double* dydt) const {

@@ -183,18 +183,8 @@ bool Actuator::rates_jacobian(Instant at, const double* y, double* jacobian) con
   auto J = [&](int row, int column) -> double& {
     return jacobian[static_cast<std::size_t>(row) + static_cast<std::size_t>(column) * n];
   };
-  const double w = p_.servovalve_natural_frequency_rad_s;
-  J(l.spool_m, l.spool_velocity_m_per_s) = 1.0;
-  J(l.spool_velocity_m_per_s, l.spool_m) = -w * w;
-  J(l.spool_velocity_m_per_s, l.spool_velocity_m_per_s) = -2.0 * p_.servovalve_damping * w;
-  // The current is linear in (x, v, z) below its limit and constant beyond.
-  if (std::abs(u) < p_.current_limit_A) {
-    const double servo = w * w * p_.servovalve_gain_m_per_A;
-    J(l.spool_velocity_m_per_s, l.position_m) = -servo * p_.amplifier_gain_A_per_m;
-    J(l.spool_velocity_m_per_s, l.velocity_m_per_s) = -servo * p_.derivative_gain_A_s_per_m;
-    if (l.error_integral_m_s >= 0) J(l.spool_velocity_m_per_s, l.error_integral_m_s) = servo * p_.integral_gain_A_per_m_s;
-  }
-  if (l.error_integral_m_s >= 0) J(l.error_integral_m_s, l.position_m) = -1.0;
+  signal_chain_jacobian(std::abs(u) < p_.current_limit_A, dq_dspool, dq_dpressure,
+                        [&](int row, int column, double value) { J(row, column) = value; });
   J(l.position_m, l.velocity_m_per_s) = 1.0;
 
   // M v' = A P - FR(t, x) - CJ v - FF, with P a state (compressible oil) or
@@ -206,12 +196,7 @@ bool Actuator::rates_jacobian(Instant at, const double* y, double* jacobian) con
     J(l.velocity_m_per_s, l.spool_m) = area * (-dq_dspool / dq_dpressure) / mass;
     J(l.velocity_m_per_s, l.velocity_m_per_s) += area * (area / dq_dpressure) / mass;
   } else {
-    const int P = l.load_pressure_Pa;
-    const double oil = 4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3;
-    J(l.velocity_m_per_s, P) = area / mass;
-    J(P, l.spool_m) = oil * dq_dspool;
-    J(P, P) = oil * dq_dpressure;
-    J(P, l.velocity_m_per_s) = -oil * area;
+    J(l.velocity_m_per_s, l.load_pressure_Pa) = area / mass;
   }
   return true;
 }

@@ -81,7 +81,6 @@ bool ActuatorDae::residual_jacobian(Instant at, const double* y, double cj, bool
     return jacobian[static_cast<std::size_t>(row) * n + static_cast<std::size_t>(column)];
   };
   const int P = static_cast<int>(pressure_);
-  const double w = p.servovalve_natural_frequency_rad_s;
   const double v = y[l.velocity_m_per_s];
   const double spool = y[l.spool_m];
   const double pressure = y[pressure_];
@@ -91,23 +90,16 @@ bool ActuatorDae::residual_jacobian(Instant at, const double* y, double cj, bool
   const double dq_dspool = ode_.flow_spool_derivative(spool, pressure);
   const double dq_dpressure = ode_.flow_pressure_derivative(spool, pressure);
   if (std::isnan(dq_dspool) || std::isnan(dq_dpressure)) return false;
-  // The current is linear in (x, v, z) below its limit and constant beyond.
-  const bool linear_current = std::abs(ode_.unsaturated_current_A(at, y, v)) < p.current_limit_A;
-  const double servo = w * w * p.servovalve_gain_m_per_A;
 
-  J(l.spool_m, l.spool_m) = cj;
-  J(l.spool_m, l.spool_velocity_m_per_s) = -1.0;
-  J(l.spool_velocity_m_per_s, l.spool_velocity_m_per_s) = cj + 2.0 * p.servovalve_damping * w;
-  J(l.spool_velocity_m_per_s, l.spool_m) = w * w;
-  if (linear_current) {
-    J(l.spool_velocity_m_per_s, l.position_m) = servo * p.amplifier_gain_A_per_m;
-    J(l.spool_velocity_m_per_s, l.velocity_m_per_s) = servo * p.derivative_gain_A_s_per_m;
-    if (l.error_integral_m_s >= 0) J(l.spool_velocity_m_per_s, l.error_integral_m_s) = -servo * p.integral_gain_A_per_m_s;
-  }
-  if (l.error_integral_m_s >= 0) {
-    J(l.error_integral_m_s, l.error_integral_m_s) = cj;
-    J(l.error_integral_m_s, l.position_m) = 1.0;
-  }
+  // The signal chain's rows (and a compressible P12's) read y' - f: cj on the
+  // diagonal, minus the ODE form's derivatives.
+  const bool current_free = std::abs(ode_.unsaturated_current_A(at, y, v)) < p.current_limit_A;
+  ode_.signal_chain_jacobian(current_free, dq_dspool, dq_dpressure,
+                             [&](int row, int column, double value) { J(row, column) = -value; });
+  J(l.spool_m, l.spool_m) += cj;
+  J(l.spool_velocity_m_per_s, l.spool_velocity_m_per_s) += cj;
+  if (l.error_integral_m_s >= 0) J(l.error_integral_m_s, l.error_integral_m_s) += cj;
+  if (!incompressible_) J(P, P) += cj;
   J(l.position_m, l.position_m) = cj;
   J(l.position_m, l.velocity_m_per_s) = -1.0;
   if (stuck) {
@@ -122,11 +114,6 @@ bool ActuatorDae::residual_jacobian(Instant at, const double* y, double cj, bool
     J(P, l.spool_m) = dq_dspool / gp;
     J(P, P) = dq_dpressure / gp;
     J(P, l.velocity_m_per_s) = -p.piston_area_m2 / gp;
-  } else {
-    const double c = 4.0 * p.bulk_modulus_Pa / p.total_volume_m3;
-    J(P, l.spool_m) = -c * dq_dspool;
-    J(P, P) = cj - c * dq_dpressure;
-    J(P, l.velocity_m_per_s) = c * p.piston_area_m2;
   }
   return true;
 }
