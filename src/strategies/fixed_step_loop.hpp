@@ -120,7 +120,7 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
   std::size_t jumps_passed = 0;
   long next_jump_step = jump_steps.empty() ? no_more_corners : jump_steps[0];
 
-  const std::vector<double> wanted = observer.output_times();
+  const std::vector<double>& wanted = observer.output_times();
   const bool every_step = wanted.empty();
   std::size_t next_output = 0;
   const double no_more_outputs = std::numeric_limits<double>::infinity();
