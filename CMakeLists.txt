@@ -44,6 +44,7 @@ add_library(frictionlab
   src/model/actuator_dae.cpp
   src/solvers/sundials_support.cpp
   src/solvers/cvode_integrator.cpp
+  src/solvers/nordsieck_history.cpp
   src/solvers/ida_integrator.cpp
   src/solvers/arkode_integrator.cpp
   ${strategy_sources}
@@ -62,6 +63,9 @@ add_library(frictionlab
   src/harness/reference_cache.cpp
   src/harness/environment.cpp
 )
+# CVODE's interpolant is formed there with the operations CVodeGetDky uses, to
+# the bit: no fused multiply-adds, whatever -march a user builds with.
+set_source_files_properties(src/solvers/nordsieck_history.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_definitions(frictionlab PRIVATE FRICTIONLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 find_package(Threads REQUIRED)
 target_link_libraries(frictionlab PUBLIC Threads::Threads)

@@ -210,11 +210,13 @@ TEST(IntegratorLayer, AGuardHeldAtZeroThatLeavesMidSegmentFiresWhereItLeaves) {
   }
 }
 
-// A fine output grid is filled from the step's polynomial, read once as Taylor
-// coefficients at the step's end, instead of asking the package for every
-// sample; both must be the package's own interpolant, to round-off.
-TEST(IntegratorLayer, TheStepPolynomialReadOnceGivesThePackagesOwnInterpolant) {
+// A fine output grid is filled without asking the package for every sample:
+// on CVODE from its own history (the same bits as CVodeGetDky,
+// test_nordsieck_history.cpp), on IDA from the step's polynomial read once as
+// Taylor coefficients at the step's end (the same polynomial, to round-off).
+TEST(IntegratorLayer, SamplesOnAFineGridAreThePackagesOwnInterpolantWithoutAPackageCallEach) {
   for (const IntegratorFactory* make : {&kCvode, &kIda}) {
+    const bool cvode = make == &kCvode;
     ViscousOscillator problem;
     const std::unique_ptr<Integrator> integrator = (*make)(problem);
     double y0[2];
@@ -225,8 +227,8 @@ TEST(IntegratorLayer, TheStepPolynomialReadOnceGivesThePackagesOwnInterpolant) {
     while (t < 0.5) {
       integrator->step(1.0, t);
       ++steps;
-      // One sample a step is asked of the package first (a later one would
-      // already come from the polynomial), at a point that moves across steps.
+      // One sample a step is asked as a lone sample first (on IDA a later one
+      // would already come from the polynomial), at a point that moves across steps.
       const double theta = 0.05 + 0.9 * std::fmod(0.618 * steps, 1.0);
       const double at = t_previous + theta * (t - t_previous);
       double asked[2], read[2];
@@ -238,9 +240,16 @@ TEST(IntegratorLayer, TheStepPolynomialReadOnceGivesThePackagesOwnInterpolant) {
       t_previous = t;
     }
     EXPECT_GT(steps, 20);
-    EXPECT_LT(worst, 1e-13);
-    // Two different evaluations differ in round-off somewhere: exactly equal
-    // everywhere would mean the polynomial was never read.
-    EXPECT_GT(worst, 0.0);
+    if (cvode) {
+      // Both from the history, which the package was asked only to find.
+      EXPECT_EQ(worst, 0.0);
+      EXPECT_LE(integrator->interpolation_calls(), 10);
+    } else {
+      EXPECT_LT(worst, 1e-13);
+      // Two different evaluations differ in round-off somewhere: exactly equal
+      // everywhere would mean the polynomial was never read.
+      EXPECT_GT(worst, 0.0);
+      EXPECT_GE(integrator->interpolation_calls(), steps);
+    }
   }
 }

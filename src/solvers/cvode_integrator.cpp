@@ -1,6 +1,7 @@
 #include <cvode/cvode.h>
 
 #include "integrator.hpp"
+#include "nordsieck_history.hpp"
 #include "sundials_integrator.hpp"
 #include "sundials_support.hpp"
 
@@ -32,6 +33,7 @@ class CvodeIntegrator : public SundialsIntegrator {
         abstol_(n_, context_),
         matrix_(n_, context_),
         solver_(y_, matrix_, context_),
+        history_(n_, context_),
         memory_(CVodeCreate(CV_BDF, context_), CVodeFree),
         rtol_(settings.rtol),
         max_steps_(settings.max_steps),
@@ -67,10 +69,12 @@ class CvodeIntegrator : public SundialsIntegrator {
     stop_time_ = stop_time;
     t_ = t;
     new_polynomial();
+    history_.forget();
   }
 
   Stop step(double next_output, double& t_reached) override {
     new_polynomial();
+    history_.new_step();
     const int flag = CVode(memory_.get(), next_output, y_, &t_, CV_ONE_STEP);
     counted_ = true;
     throw_callback_error("CVode", t_);
@@ -83,8 +87,15 @@ class CvodeIntegrator : public SundialsIntegrator {
 
   const double* state() const override { return y_.data(); }
 
-
-
+  // From CVODE's own history where it can (nordsieck_history.hpp): the same
+  // bits as CVodeGetDky, which is asked otherwise.
+  void interpolate(double t, double* y) override {
+    if (history_.evaluate(memory_.get(), t, y)) return;
+    SundialsIntegrator::interpolate(t, y);
+  }
+  long interpolation_calls() const override {
+    return SundialsIntegrator::interpolation_calls() + history_.package_calls();
+  }
 
  private:
   void* memory() const override { return memory_.get(); }
@@ -93,6 +104,7 @@ class CvodeIntegrator : public SundialsIntegrator {
   sundials::Vector y_, abstol_;
   sundials::DenseMatrix matrix_;
   sundials::DenseLinearSolver solver_;
+  NordsieckHistory history_;
   sundials::SolverMemory memory_;
   double rtol_;
   long max_steps_;

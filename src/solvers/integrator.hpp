@@ -76,6 +76,9 @@ class Integrator {
   // How many samples the caller is about to ask inside the last step: a hint
   // an integrator may use to choose how to evaluate its interpolant.
   virtual void expect_samples(std::size_t /*count*/) {}
+  // Calls into the package that evaluating the interpolant took, over the
+  // integrator's life (what the sampling costs, for tests and profiles).
+  virtual long interpolation_calls() const { return 0; }
   // Indices of the root functions that crossed zero at the last Stop::root.
   virtual std::vector<std::size_t> roots_found() = 0;
   // Over the whole run, restarts included.

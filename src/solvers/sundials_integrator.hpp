@@ -99,10 +99,13 @@ class SundialsIntegrator : public Integrator {
     if (!polynomial_read_ && polynomial_worth_reading()) read_polynomial();
     if (polynomial_read_) return polynomial_.evaluate(t, y);
     ++direct_samples_;
+    ++interpolation_calls_;
     sundials::check(calls_.get_dky(memory(), t, 0, interpolated_), calls_.get_dky_name, calls_.package, t);
     const double* values = interpolated_.data();
     std::copy(values, values + interpolated_.size(), y);
   }
+
+  long interpolation_calls() const override { return interpolation_calls_; }
 
   std::vector<std::size_t> roots_found() override {
     std::vector<int> found(directions_.size(), 0);
@@ -183,6 +186,7 @@ class SundialsIntegrator : public Integrator {
   double t_ = 0.0;
   bool initialised_ = false;
   bool counted_ = false;  // the package has solved since its last (re)initialisation
+  long interpolation_calls_ = 0;
 
  private:
   static void add(SolverStats& s, const SundialsCounts& c) {
@@ -210,6 +214,7 @@ class SundialsIntegrator : public Integrator {
     polynomial_.read(t_end, order_, n, [&](int k, double* out) {
       // A step that ended where it returned left the solution there in state().
       if (k == 0 && t_end == t_) return static_cast<void>(std::copy(state(), state() + n, out));
+      ++interpolation_calls_;
       sundials::check(calls_.get_dky(memory(), t_end, k, interpolated_), calls_.get_dky_name, calls_.package, t_end);
       std::copy(values, values + n, out);
     });

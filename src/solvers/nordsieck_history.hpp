@@ -1,0 +1,64 @@
+// CVODE's interpolant evaluated from its own history, bit for bit as
+// CVodeGetDky evaluates it, without the call.
+//
+// CVODE keeps its solution history as a Nordsieck array z_j = h^j y^(j)(t_n) / j!
+// (j = 0..q), vectors that live as long as the solver memory, and CVodeGetDky
+// (t, 0) returns sum_j s^j z_j with s = (t - t_n) / h, formed by one
+// N_VLinearCombination whose vectors are the z_j. A call costs about 1200
+// instructions on a 4-state system, most of them in the call's checks and its
+// generic vector operation, where the sum itself is 24 multiply-adds. So the
+// history's vectors are found once by handing CVodeGetDky a vector whose linear
+// combination notes the vectors it is given, and a sample then forms the same
+// sum in the same order here.
+//
+// That rests on how CVodeGetDky is written, which SUNDIALS does not promise;
+// so every time the vectors are found, a sample formed here is compared with
+// the package's own at a point inside the step, and on any difference in any
+// bit the history is not used again by this integrator (the caller falls back
+// to the package). The test suite holds that the history is used, so a
+// SUNDIALS that changed this would show in CI.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "sundials_support.hpp"
+
+namespace frictionlab {
+
+class NordsieckHistory {
+ public:
+  NordsieckHistory(std::size_t n, SUNContext context);
+
+  // After CVodeInit or CVodeReInit: the vectors are found again before use.
+  void forget() { found_order_ = -1, step_read_ = false; }
+  // After every step: its t_n, h and order are read again at the first sample.
+  void new_step() { step_read_ = false; }
+
+  // y(t) inside the last step; false where the history cannot give it (it was
+  // found wanting, or no step was taken yet): then ask CVodeGetDky.
+  bool evaluate(void* cvode_memory, double t, double* y);
+
+  // CVodeGetDky calls it made (finding and checking the vectors).
+  long package_calls() const { return package_calls_; }
+  bool usable() const { return !broken_; }
+
+ private:
+  static constexpr int kMaxOrder = 12;  // CVODE's largest (Adams); BDF stops at 5
+
+  bool read_step(void* cvode_memory);
+  bool find(void* cvode_memory);
+  void sum(double t, double* y) const;
+
+  sundials::Vector probe_;
+  std::array<const double*, kMaxOrder + 1> z_{};  // z_[j]: the data of z_j
+  std::size_t n_;
+  int found_order_ = -1;  // z_[0..found_order_] are known
+  bool broken_ = false;
+  bool step_read_ = false;
+  double t_n_ = 0.0, h_ = 0.0;
+  int order_ = 0;
+  long package_calls_ = 0;
+};
+
+}  // namespace frictionlab
