@@ -1,5 +1,6 @@
 #include "nordsieck_history.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -32,24 +33,25 @@ NordsieckHistory::NordsieckHistory(std::size_t n, SUNContext context) : probe_(n
   static_cast<N_Vector>(probe_)->ops->nvlinearcombination = noting_linear_combination;
 }
 
-bool NordsieckHistory::evaluate(void* cvode_memory, double t, double* y) {
-  if (broken_) return false;
-  if (!step_read_ && !read_step(cvode_memory)) return false;
-  // Outside the step CVodeGetDky refuses (with its own message): let it.
-  const double fuzz = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t_n_) + std::abs(h_));
-  if ((t - (t_n_ - h_ - fuzz)) * (t - (t_n_ + fuzz)) > 0.0) return false;
-  if (order_ > found_order_ && !find(cvode_memory)) return false;
-  sum(t, y);
-  return true;
-}
-
 bool NordsieckHistory::read_step(void* cvode_memory) {
+  if (broken_) return false;
   if (CVodeGetCurrentTime(cvode_memory, &t_n_) < 0 || CVodeGetLastStep(cvode_memory, &h_) < 0 ||
       CVodeGetLastOrder(cvode_memory, &order_) < 0)
     return false;
   // Before the first step there is no step to interpolate in.
   if (!(h_ > 0.0) || order_ < 1) return false;
   if (order_ > kMaxOrder) return !(broken_ = true);
+  // CVodeGetDky's own bounds: the last step, widened by 100 units of round-off.
+  const double fuzz = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t_n_) + std::abs(h_));
+  earliest_ = t_n_ - h_ - fuzz;
+  latest_ = t_n_ + fuzz;
+  switch (n_) {
+    case 4: sum_ = sum_for<4>(order_); break;
+    case 5: sum_ = sum_for<5>(order_); break;
+    case 6: sum_ = sum_for<6>(order_); break;
+    default: sum_ = sum_for<0>(order_); break;
+  }
+  if (order_ > found_order_ && !find(cvode_memory)) return false;
   step_read_ = true;
   return true;
 }
@@ -68,27 +70,47 @@ bool NordsieckHistory::find(void* cvode_memory) {
   ++package_calls_;
   if (CVodeGetDky(cvode_memory, t_check, 0, probe_) < 0) return !(broken_ = true);
   std::vector<double> mine(n_);
-  sum(t_check, mine.data());
+  (this->*sum_)((t_check - t_n_) / h_, mine.data());
   if (std::memcmp(mine.data(), probe_.data(), n_ * sizeof(double)) != 0) return !(broken_ = true);
   found_order_ = order_;
   return true;
 }
 
+// Unrolled for the sizes of the actuator's state and the orders BDF uses: a
+// grid's sample is the whole cost of the grid.
+template <std::size_t Size>
+NordsieckHistory::Sum NordsieckHistory::sum_for(int order) {
+  switch (order) {
+    case 1: return &NordsieckHistory::sum_of<1, Size>;
+    case 2: return &NordsieckHistory::sum_of<2, Size>;
+    case 3: return &NordsieckHistory::sum_of<3, Size>;
+    case 4: return &NordsieckHistory::sum_of<4, Size>;
+    case 5: return &NordsieckHistory::sum_of<5, Size>;
+    default: return &NordsieckHistory::sum_of<0, Size>;
+  }
+}
+
 // As CVodeGetDky forms it: s^j one multiplication at a time, then z_q s^q plus
 // each lower term in turn (N_VLinearCombination_Serial's order, and for q = 1
 // N_VLinearSum_Serial's, which gives the same bits).
-void NordsieckHistory::sum(double t, double* y) const {
-  const double s = (t - t_n_) / h_;
+template <int Order, std::size_t Size>
+void NordsieckHistory::sum_of(double s, double* y) const {
+  const int q = Order != 0 ? Order : order_;
+  const std::size_t n = Size != 0 ? Size : n_;
   std::array<double, kMaxOrder + 1> c;
   c[0] = 1.0;
-  for (int j = 1; j <= order_; ++j) c[static_cast<std::size_t>(j)] = c[static_cast<std::size_t>(j - 1)] * s;
-  const double* top = z_[static_cast<std::size_t>(order_)];
-  const double c_top = c[static_cast<std::size_t>(order_)];
-  for (std::size_t i = 0; i < n_; ++i) {
-    double value = c_top * top[i];
-    for (int j = order_ - 1; j >= 0; --j) value += c[static_cast<std::size_t>(j)] * z_[static_cast<std::size_t>(j)][i];
-    y[i] = value;
+  for (int j = 1; j <= q; ++j) c[static_cast<std::size_t>(j)] = c[static_cast<std::size_t>(j - 1)] * s;
+  // Summed in locals: y might alias the history as far as the compiler knows.
+  std::array<double, Size != 0 ? Size : 1> local;
+  double* value = Size != 0 ? local.data() : y;
+  const double* top = z_[static_cast<std::size_t>(q)];
+  for (std::size_t i = 0; i < n; ++i) value[i] = c[static_cast<std::size_t>(q)] * top[i];
+  for (int j = q - 1; j >= 0; --j) {
+    const double* z = z_[static_cast<std::size_t>(j)];
+    const double c_j = c[static_cast<std::size_t>(j)];
+    for (std::size_t i = 0; i < n; ++i) value[i] += c_j * z[i];
   }
+  if (Size != 0) std::copy(value, value + n, y);
 }
 
 }  // namespace frictionlab

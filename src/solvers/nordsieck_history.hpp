@@ -37,7 +37,13 @@ class NordsieckHistory {
 
   // y(t) inside the last step; false where the history cannot give it (it was
   // found wanting, or no step was taken yet): then ask CVodeGetDky.
-  bool evaluate(void* cvode_memory, double t, double* y);
+  bool evaluate(void* cvode_memory, double t, double* y) {
+    if (!step_read_ && !read_step(cvode_memory)) return false;
+    // Outside the step CVodeGetDky refuses (with its own message): let it.
+    if (!(t >= earliest_ && t <= latest_)) return false;
+    (this->*sum_)((t - t_n_) / h_, y);
+    return true;
+  }
 
   // CVodeGetDky calls it made (finding and checking the vectors).
   long package_calls() const { return package_calls_; }
@@ -46,9 +52,15 @@ class NordsieckHistory {
  private:
   static constexpr int kMaxOrder = 12;  // CVODE's largest (Adams); BDF stops at 5
 
+  using Sum = void (NordsieckHistory::*)(double s, double* y) const;
+
   bool read_step(void* cvode_memory);
   bool find(void* cvode_memory);
-  void sum(double t, double* y) const;
+  // y = sum_j s^j z_j; Order and Size are 0 where known at run time only.
+  template <int Order, std::size_t Size>
+  void sum_of(double s, double* y) const;
+  template <std::size_t Size>
+  static Sum sum_for(int order);
 
   sundials::Vector probe_;
   std::array<const double*, kMaxOrder + 1> z_{};  // z_[j]: the data of z_j
@@ -57,7 +69,9 @@ class NordsieckHistory {
   bool broken_ = false;
   bool step_read_ = false;
   double t_n_ = 0.0, h_ = 0.0;
+  double earliest_ = 0.0, latest_ = 0.0;  // where CVodeGetDky accepts t
   int order_ = 0;
+  Sum sum_ = nullptr;  // for the step's order and the size
   long package_calls_ = 0;
 };
 

@@ -122,7 +122,12 @@ double CoulombHybrid::velocity(const HybridMode& mode, Instant when, const doubl
 }
 
 HybridProblem::View CoulombHybrid::view(double t, const double* y) const {
-  return {velocity(mode_, at(t), y), mode_.friction, friction_force(mode_, at(t), y)};
+  // Every sample of the grid asks it: sliding on the second-order jack, the
+  // commonest case, is two loads.
+  if (second_order_ && mode_.friction != FrictionMode::stuck)
+    return {y[iv_], mode_.friction, coulomb_.slip_force(mode_.friction)};
+  const Instant when = at(t);
+  return {velocity(mode_, when, y), mode_.friction, friction_force(mode_, when, y)};
 }
 
 void CoulombHybrid::roots(double t, const double* y, double* g) {
