@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,8 +61,17 @@ class StateValues {
  public:
   static constexpr std::size_t inline_capacity = 8;
   StateValues(const double* values, std::size_t size) : size_(size) {
-    if (size_ > inline_capacity) heap_.assign(values, values + size);
-    else std::copy(values, values + size, inline_.begin());
+    // Every sample of a grid comes through here. A copy of a size known at
+    // compile time is a few moves with memcpy (GCC calls memmove for
+    // std::copy even then): the actuator's state sizes are spelled out.
+    switch (size) {
+      case 4: std::memcpy(inline_.data(), values, 4 * sizeof(double)); break;
+      case 5: std::memcpy(inline_.data(), values, 5 * sizeof(double)); break;
+      case 6: std::memcpy(inline_.data(), values, 6 * sizeof(double)); break;
+      default:
+        if (size_ > inline_capacity) heap_.assign(values, values + size);
+        else std::copy(values, values + size, inline_.begin());
+    }
   }
   std::size_t size() const { return size_; }
   const double* data() const { return size_ > inline_capacity ? heap_.data() : inline_.data(); }
