@@ -8,6 +8,8 @@
 
 #include <cvode/cvode.h>
 
+#include "unrolled_sizes.hpp"
+
 namespace frictionlab {
 namespace {
 
@@ -45,12 +47,11 @@ bool NordsieckHistory::read_step(void* cvode_memory) {
   const double fuzz = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t_n_) + std::abs(h_));
   earliest_ = t_n_ - h_ - fuzz;
   latest_ = t_n_ + fuzz;
-  switch (n_) {
-    case 4: sum_ = sum_for<4>(order_); break;
-    case 5: sum_ = sum_for<5>(order_); break;
-    case 6: sum_ = sum_for<6>(order_); break;
-    default: sum_ = sum_for<0>(order_); break;
-  }
+  sum_ = with_state_size(n_, [&](auto size) {
+    return with_bdf_order(order_, [&](auto order) -> Sum {
+      return &NordsieckHistory::sum_of<decltype(order)::value, decltype(size)::value>;
+    });
+  });
   if (order_ > found_order_ && !find(cvode_memory)) return false;
   step_read_ = true;
   return true;
@@ -76,23 +77,11 @@ bool NordsieckHistory::find(void* cvode_memory) {
   return true;
 }
 
-// Unrolled for the sizes of the actuator's state and the orders BDF uses: a
-// grid's sample is the whole cost of the grid.
-template <std::size_t Size>
-NordsieckHistory::Sum NordsieckHistory::sum_for(int order) {
-  switch (order) {
-    case 1: return &NordsieckHistory::sum_of<1, Size>;
-    case 2: return &NordsieckHistory::sum_of<2, Size>;
-    case 3: return &NordsieckHistory::sum_of<3, Size>;
-    case 4: return &NordsieckHistory::sum_of<4, Size>;
-    case 5: return &NordsieckHistory::sum_of<5, Size>;
-    default: return &NordsieckHistory::sum_of<0, Size>;
-  }
-}
-
 // As CVodeGetDky forms it: s^j one multiplication at a time, then z_q s^q plus
 // each lower term in turn (N_VLinearCombination_Serial's order, and for q = 1
-// N_VLinearSum_Serial's, which gives the same bits).
+// N_VLinearSum_Serial's, which gives the same bits). Unrolled for the
+// actuator's sizes and BDF's orders (unrolled_sizes.hpp): a grid's sample is
+// the whole cost of the grid.
 template <int Order, std::size_t Size>
 void NordsieckHistory::sum_of(double s, double* y) const {
   const int q = Order != 0 ? Order : order_;

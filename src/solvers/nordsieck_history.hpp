@@ -59,8 +59,6 @@ class NordsieckHistory {
   // y = sum_j s^j z_j; Order and Size are 0 where known at run time only.
   template <int Order, std::size_t Size>
   void sum_of(double s, double* y) const;
-  template <std::size_t Size>
-  static Sum sum_for(int order);
 
   sundials::Vector probe_;
   std::array<const double*, kMaxOrder + 1> z_{};  // z_[j]: the data of z_j

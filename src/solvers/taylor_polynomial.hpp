@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "unrolled_sizes.hpp"
+
 namespace frictionlab {
 
 class TaylorPolynomial {
@@ -31,44 +33,23 @@ class TaylorPolynomial {
 
   void evaluate(double t, double* y) const {
     const double tau = t - t_end_;
-    // Unrolled for the sizes of the actuator's state (4 to 6) as well as the
-    // orders BDF uses: a sample of the grid costs a third less.
-    switch (n_) {
-      case 4: return horner_sized<4>(tau, y);
-      case 5: return horner_sized<5>(tau, y);
-      case 6: return horner_sized<6>(tau, y);
-      default: return horner_sized<0>(tau, y);
-    }
+    // Unrolled for the sizes of the actuator's state as well as the orders
+    // BDF uses: a sample of the grid costs a third less.
+    with_state_size(n_, [&](auto size) {
+      with_bdf_order(order_, [&](auto order) { horner<decltype(order)::value, decltype(size)::value>(tau, y); });
+    });
   }
 
  private:
-  // Size: the number of unknowns, or 0 when it is only known at run time.
-  template <std::size_t Size>
-  void horner_sized(double tau, double* y) const {
-    switch (order_) {
-      case 1: return horner<1, Size>(tau, y);
-      case 2: return horner<2, Size>(tau, y);
-      case 3: return horner<3, Size>(tau, y);
-      case 4: return horner<4, Size>(tau, y);
-      case 5: return horner<5, Size>(tau, y);
-      default: return horner_any(tau, y);
-    }
-  }
+  // Order, Size: 0 when known at run time only.
   template <int Order, std::size_t Size>
   void horner(double tau, double* y) const {
     const double* c = coefficients_.data();
+    const int q = Order != 0 ? Order : order_;
     const std::size_t n = Size != 0 ? Size : n_;
     for (std::size_t i = 0; i < n; ++i) {
-      double value = c[Order * n + i];
-      for (int k = Order - 1; k >= 0; --k) value = value * tau + c[static_cast<std::size_t>(k) * n + i];
-      y[i] = value;
-    }
-  }
-  void horner_any(double tau, double* y) const {
-    const double* c = coefficients_.data();
-    for (std::size_t i = 0; i < n_; ++i) {
-      double value = c[static_cast<std::size_t>(order_) * n_ + i];
-      for (int k = order_ - 1; k >= 0; --k) value = value * tau + c[static_cast<std::size_t>(k) * n_ + i];
+      double value = c[static_cast<std::size_t>(q) * n + i];
+      for (int k = q - 1; k >= 0; --k) value = value * tau + c[static_cast<std::size_t>(k) * n + i];
       y[i] = value;
     }
   }

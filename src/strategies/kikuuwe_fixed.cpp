@@ -27,6 +27,7 @@
 #include "frictionlab/linearisation.hpp"
 #include "frictionlab/parameters.hpp"
 #include "small_lu.hpp"
+#include "unrolled_sizes.hpp"
 
 namespace frictionlab {
 namespace {
@@ -55,14 +56,11 @@ class KikuuweScheme final : public FixedStepScheme {
   template <class System>
   void advance(const System& system, Instant at, double h, const double* y, const double* dydt,
                FrictionDecision& decision, double* y_next, SolverStats& stats) {
-    // The actuator's usual sizes with the order known when compiling, so the
-    // matrix loops unroll; the arithmetic is the same either way.
-    switch (system.state_size()) {
-      case 4: return advance_sized<4>(system, at, h, y, dydt, decision, y_next, stats);
-      case 5: return advance_sized<5>(system, at, h, y, dydt, decision, y_next, stats);
-      case 6: return advance_sized<6>(system, at, h, y, dydt, decision, y_next, stats);
-      default: return advance_sized<0>(system, at, h, y, dydt, decision, y_next, stats);
-    }
+    // The actuator's usual sizes known when compiling, so the matrix loops
+    // unroll (unrolled_sizes.hpp).
+    with_state_size(system.state_size(), [&](auto size) {
+      advance_sized<decltype(size)::value>(system, at, h, y, dydt, decision, y_next, stats);
+    });
   }
 
  private:
