@@ -93,6 +93,10 @@ class CvodeIntegrator : public SundialsIntegrator {
     if (history_.evaluate(memory_.get(), t, y)) return;
     SundialsIntegrator::interpolate(t, y);
   }
+  void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
+    if (history_.evaluate_many(memory_.get(), times, count, states)) return;
+    Integrator::interpolate_many(times, count, size, states);
+  }
   long interpolation_calls() const override {
     return SundialsIntegrator::interpolation_calls() + history_.package_calls();
   }

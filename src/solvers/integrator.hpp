@@ -73,6 +73,12 @@ class Integrator {
   virtual const double* state() const = 0;
   // The integrator's own interpolant at t inside the last internal step.
   virtual void interpolate(double t, double* y) = 0;
+  // The same at count times inside the last step (an output grid's points),
+  // into count rows of `size` values: what interpolate() gives at each, in one
+  // call, which an integrator may evaluate without the per-sample overhead.
+  virtual void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) {
+    for (std::size_t i = 0; i < count; ++i) interpolate(times[i], states + i * size);
+  }
   // How many samples the caller is about to ask inside the last step: a hint
   // an integrator may use to choose how to evaluate its interpolant.
   virtual void expect_samples(std::size_t /*count*/) {}

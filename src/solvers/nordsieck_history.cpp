@@ -47,9 +47,10 @@ bool NordsieckHistory::read_step(void* cvode_memory) {
   const double fuzz = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t_n_) + std::abs(h_));
   earliest_ = t_n_ - h_ - fuzz;
   latest_ = t_n_ + fuzz;
-  sum_ = with_state_size(n_, [&](auto size) {
-    return with_bdf_order(order_, [&](auto order) -> Sum {
-      return &NordsieckHistory::sum_of<decltype(order)::value, decltype(size)::value>;
+  with_state_size(n_, [&](auto size) {
+    with_bdf_order(order_, [&](auto order) {
+      sum_ = &NordsieckHistory::sum_of<decltype(order)::value, decltype(size)::value>;
+      sum_many_ = &NordsieckHistory::sum_many_of<decltype(order)::value, decltype(size)::value>;
     });
   });
   if (order_ > found_order_ && !find(cvode_memory)) return false;
@@ -83,7 +84,7 @@ bool NordsieckHistory::find(void* cvode_memory) {
 // actuator's sizes and BDF's orders (unrolled_sizes.hpp): a grid's sample is
 // the whole cost of the grid.
 template <int Order, std::size_t Size>
-void NordsieckHistory::sum_of(double s, double* y) const {
+[[gnu::always_inline]] inline void NordsieckHistory::sum_of(double s, double* y) const {
   const int q = Order != 0 ? Order : order_;
   const std::size_t n = Size != 0 ? Size : n_;
   std::array<double, kMaxOrder + 1> c;
@@ -100,6 +101,13 @@ void NordsieckHistory::sum_of(double s, double* y) const {
     for (std::size_t i = 0; i < n; ++i) value[i] += c_j * z[i];
   }
   if (Size != 0) std::copy(value, value + n, y);
+}
+
+// A step's grid points: the same sum at each, inlined into one loop.
+template <int Order, std::size_t Size>
+void NordsieckHistory::sum_many_of(const double* times, std::size_t count, double* y) const {
+  const std::size_t n = Size != 0 ? Size : n_;
+  for (std::size_t k = 0; k < count; ++k) sum_of<Order, Size>((times[k] - t_n_) / h_, y + k * n);
 }
 
 }  // namespace frictionlab

@@ -45,6 +45,16 @@ class NordsieckHistory {
     return true;
   }
 
+  // The same at count times (sorted) into count rows of n values: the grid's
+  // samples of a step in one call, each formed as evaluate() forms it.
+  bool evaluate_many(void* cvode_memory, const double* times, std::size_t count, double* y) {
+    if (count == 0) return true;
+    if (!step_read_ && !read_step(cvode_memory)) return false;
+    if (!(times[0] >= earliest_ && times[count - 1] <= latest_)) return false;
+    (this->*sum_many_)(times, count, y);
+    return true;
+  }
+
   // CVodeGetDky calls it made (finding and checking the vectors).
   long package_calls() const { return package_calls_; }
   bool usable() const { return !broken_; }
@@ -53,12 +63,15 @@ class NordsieckHistory {
   static constexpr int kMaxOrder = 12;  // CVODE's largest (Adams); BDF stops at 5
 
   using Sum = void (NordsieckHistory::*)(double s, double* y) const;
+  using SumMany = void (NordsieckHistory::*)(const double* times, std::size_t count, double* y) const;
 
   bool read_step(void* cvode_memory);
   bool find(void* cvode_memory);
   // y = sum_j s^j z_j; Order and Size are 0 where known at run time only.
   template <int Order, std::size_t Size>
   void sum_of(double s, double* y) const;
+  template <int Order, std::size_t Size>
+  void sum_many_of(const double* times, std::size_t count, double* y) const;
 
   sundials::Vector probe_;
   std::array<const double*, kMaxOrder + 1> z_{};  // z_[j]: the data of z_j
@@ -70,6 +83,7 @@ class NordsieckHistory {
   double earliest_ = 0.0, latest_ = 0.0;  // where CVodeGetDky accepts t
   int order_ = 0;
   Sum sum_ = nullptr;  // for the step's order and the size
+  SumMany sum_many_ = nullptr;
   long package_calls_ = 0;
 };
 

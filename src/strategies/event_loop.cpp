@@ -158,7 +158,7 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
   ArmedRoots integrated(problem);
   const std::unique_ptr<Integrator> integrator = make_integrator(integrated);
 
-  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe, g_start, g_end, g_mid;
+  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe, g_start, g_end, g_mid, grid_states;
   double t = 0.0;
   int segment = segment_at(t);
   problem.set_input_segment(segment);
@@ -307,17 +307,20 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     const double t_reached = fired >= 0 ? t_event : t_step;
     const double* state_reached = fired >= 0 ? y_event.data() : integrator->state();
 
-    // The output grid from the integrator's interpolant; a sample exactly at
-    // an event is its left limit.
-    for (; next_output < wanted.size() && wanted[next_output] <= t_reached; ++next_output) {
-      if (wanted[next_output] == t_reached) {
-        record(t_reached, state_reached);
-      } else {
-        integrator->interpolate(wanted[next_output], y_probe.data());
-        record(wanted[next_output], y_probe.data());
-      }
-      steps_without_output = 0;
+    // The output grid from the integrator's interpolant, the step's points
+    // asked in one call; a sample exactly at an event is its left limit.
+    const auto grid_left = wanted.begin() + static_cast<long>(next_output);
+    const auto inside = std::lower_bound(grid_left, wanted.end(), t_reached);
+    const auto reached = std::upper_bound(inside, wanted.end(), t_reached);
+    if (inside > grid_left) {
+      const auto count = static_cast<std::size_t>(inside - grid_left);
+      grid_states.resize(count * n);
+      integrator->interpolate_many(&*grid_left, count, n, grid_states.data());
+      for (std::size_t i = 0; i < count; ++i) record(grid_left[static_cast<long>(i)], grid_states.data() + i * n);
     }
+    for (auto at = inside; at < reached; ++at) record(t_reached, state_reached);
+    if (reached > grid_left) steps_without_output = 0;
+    next_output = static_cast<std::size_t>(reached - wanted.begin());
     if (every_step) record(t_reached, state_reached), steps_without_output = 0;
     std::copy(state_reached, state_reached + n, y.begin());
     t = t_reached;
