@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,20 +62,26 @@ class StateValues {
  public:
   static constexpr std::size_t inline_capacity = 8;
   StateValues(const double* values, std::size_t size) : size_(size) {
-    // Every sample of a grid comes through here. A copy of a size known at
-    // compile time is a few moves with memcpy (GCC calls memmove for
-    // std::copy even then): the actuator's state sizes are spelled out.
-    switch (size) {
-      case 4: std::memcpy(inline_.data(), values, 4 * sizeof(double)); break;
-      case 5: std::memcpy(inline_.data(), values, 5 * sizeof(double)); break;
-      case 6: std::memcpy(inline_.data(), values, 6 * sizeof(double)); break;
-      default:
-        if (size_ > inline_capacity) heap_.assign(values, values + size);
-        else std::copy(values, values + size, inline_.begin());
-    }
+    if (size_ > inline_capacity) heap_.reset(new double[size_]);
+    copy_in(values);
   }
+  StateValues(const StateValues& other) : size_(other.size_) {
+    if (size_ > inline_capacity) heap_.reset(new double[size_]);
+    copy_in(other.data());
+  }
+  StateValues(StateValues&& other) noexcept : size_(other.size_), heap_(std::move(other.heap_)) {
+    if (size_ <= inline_capacity) copy_in(other.inline_.data());
+  }
+  StateValues& operator=(StateValues other) noexcept {
+    size_ = other.size_;
+    heap_ = std::move(other.heap_);
+    if (size_ <= inline_capacity) copy_in(other.inline_.data());
+    return *this;
+  }
+  ~StateValues() = default;
+
   std::size_t size() const { return size_; }
-  const double* data() const { return size_ > inline_capacity ? heap_.data() : inline_.data(); }
+  const double* data() const { return size_ > inline_capacity ? heap_.get() : inline_.data(); }
   const double* begin() const { return data(); }
   const double* end() const { return data() + size_; }
   double operator[](std::size_t i) const { return data()[i]; }
@@ -85,9 +92,24 @@ class StateValues {
   double back() const { return data()[size_ - 1]; }
 
  private:
+  // Every sample of a grid comes through here. A copy of a size known at
+  // compile time is a few moves with memcpy (GCC calls memmove for std::copy
+  // even then): the actuator's state sizes are spelled out.
+  void copy_in(const double* values) {
+    double* to = size_ > inline_capacity ? heap_.get() : inline_.data();
+    switch (size_) {
+      case 4: std::memcpy(to, values, 4 * sizeof(double)); break;
+      case 5: std::memcpy(to, values, 5 * sizeof(double)); break;
+      case 6: std::memcpy(to, values, 6 * sizeof(double)); break;
+      default: std::copy(values, values + size_, to);
+    }
+  }
+
   std::size_t size_;
-  std::array<double, inline_capacity> inline_{};
-  std::vector<double> heap_;
+  // Only the first size_ values are ever written or read: a row is not
+  // zeroed before its state is copied in.
+  std::array<double, inline_capacity> inline_;
+  std::unique_ptr<double[]> heap_;  // more values than inline_capacity
 };
 
 // Large blocks come from the kernel already backed by memory (one call, not

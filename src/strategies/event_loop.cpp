@@ -309,9 +309,12 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
 
     // The output grid from the integrator's interpolant, the step's points
     // asked in one call; a sample exactly at an event is its left limit.
+    // (Scanned, not searched: a step holds few of the grid's points.)
     const auto grid_left = wanted.begin() + static_cast<long>(next_output);
-    const auto inside = std::lower_bound(grid_left, wanted.end(), t_reached);
-    const auto reached = std::upper_bound(inside, wanted.end(), t_reached);
+    auto inside = grid_left;
+    while (inside != wanted.end() && *inside < t_reached) ++inside;
+    auto reached = inside;
+    while (reached != wanted.end() && *reached == t_reached) ++reached;
     if (inside > grid_left) {
       const auto count = static_cast<std::size_t>(inside - grid_left);
       grid_states.resize(count * n);
