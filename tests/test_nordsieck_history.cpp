@@ -62,7 +62,7 @@ TEST(NordsieckHistory, SamplesFromCvodesHistoryAreCVodeGetDkysToTheBitAtEveryOrd
       for (double theta : {0.0, 0.13, 0.5, 0.77, 1.0}) {
         const double at = t_before + theta * (t - t_before);
         double mine[3];
-        ASSERT_TRUE(history.evaluate(mem, at, mine)) << "at t = " << at;
+        ASSERT_TRUE(history.evaluate(mem, &at, 1, mine)) << "at t = " << at;
         ASSERT_EQ(CVodeGetDky(mem, at, 0, asked), CV_SUCCESS);
         mismatches += std::memcmp(mine, asked.data(), sizeof mine) != 0;
         ++samples;
@@ -79,6 +79,7 @@ TEST(NordsieckHistory, SamplesFromCvodesHistoryAreCVodeGetDkysToTheBitAtEveryOrd
 
   // Outside the last step it declines, and CVodeGetDky says why.
   double outside[3];
-  EXPECT_FALSE(history.evaluate(mem, t + 1.0, outside));
+  const double later = t + 1.0;
+  EXPECT_FALSE(history.evaluate(mem, &later, 1, outside));
   EXPECT_TRUE(history.usable());
 }

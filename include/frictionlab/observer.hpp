@@ -65,10 +65,7 @@ class StateValues {
     if (size_ > inline_capacity) heap_.reset(new double[size_]);
     copy_in(values);
   }
-  StateValues(const StateValues& other) : size_(other.size_) {
-    if (size_ > inline_capacity) heap_.reset(new double[size_]);
-    copy_in(other.data());
-  }
+  StateValues(const StateValues& other) : StateValues(other.data(), other.size_) {}
   StateValues(StateValues&& other) noexcept : size_(other.size_), heap_(std::move(other.heap_)) {
     if (size_ <= inline_capacity) copy_in(other.inline_.data());
   }

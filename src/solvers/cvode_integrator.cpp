@@ -90,11 +90,11 @@ class CvodeIntegrator : public SundialsIntegrator {
   // From CVODE's own history where it can (nordsieck_history.hpp): the same
   // bits as CVodeGetDky, which is asked otherwise.
   void interpolate(double t, double* y) override {
-    if (history_.evaluate(memory_.get(), t, y)) return;
+    if (history_.evaluate(memory_.get(), &t, 1, y)) return;
     SundialsIntegrator::interpolate(t, y);
   }
   void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
-    if (history_.evaluate_many(memory_.get(), times, count, states)) return;
+    if (history_.evaluate(memory_.get(), times, count, states)) return;
     Integrator::interpolate_many(times, count, size, states);
   }
   long interpolation_calls() const override {

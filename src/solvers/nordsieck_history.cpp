@@ -49,8 +49,7 @@ bool NordsieckHistory::read_step(void* cvode_memory) {
   latest_ = t_n_ + fuzz;
   with_state_size(n_, [&](auto size) {
     with_bdf_order(order_, [&](auto order) {
-      sum_ = &NordsieckHistory::sum_of<decltype(order)::value, decltype(size)::value>;
-      sum_many_ = &NordsieckHistory::sum_many_of<decltype(order)::value, decltype(size)::value>;
+      sum_ = &NordsieckHistory::sum_many_of<decltype(order)::value, decltype(size)::value>;
     });
   });
   if (order_ > found_order_ && !find(cvode_memory)) return false;
@@ -72,7 +71,7 @@ bool NordsieckHistory::find(void* cvode_memory) {
   ++package_calls_;
   if (CVodeGetDky(cvode_memory, t_check, 0, probe_) < 0) return !(broken_ = true);
   std::vector<double> mine(n_);
-  (this->*sum_)((t_check - t_n_) / h_, mine.data());
+  (this->*sum_)(&t_check, 1, mine.data());
   if (std::memcmp(mine.data(), probe_.data(), n_ * sizeof(double)) != 0) return !(broken_ = true);
   found_order_ = order_;
   return true;

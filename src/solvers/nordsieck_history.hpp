@@ -35,23 +35,16 @@ class NordsieckHistory {
   // After every step: its t_n, h and order are read again at the first sample.
   void new_step() { step_read_ = false; }
 
-  // y(t) inside the last step; false where the history cannot give it (it was
-  // found wanting, or no step was taken yet): then ask CVodeGetDky.
-  bool evaluate(void* cvode_memory, double t, double* y) {
-    if (!step_read_ && !read_step(cvode_memory)) return false;
-    // Outside the step CVodeGetDky refuses (with its own message): let it.
-    if (!(t >= earliest_ && t <= latest_)) return false;
-    (this->*sum_)((t - t_n_) / h_, y);
-    return true;
-  }
-
-  // The same at count times (sorted) into count rows of n values: the grid's
-  // samples of a step in one call, each formed as evaluate() forms it.
-  bool evaluate_many(void* cvode_memory, const double* times, std::size_t count, double* y) {
+  // y(t) at count times (sorted) inside the last step, into count rows of n
+  // values (a step's grid points in one call, or a single sample); false
+  // where the history cannot give them (it was found wanting, no step was
+  // taken yet, or a time lies outside the step): then ask CVodeGetDky, which
+  // refuses the last with its own message.
+  bool evaluate(void* cvode_memory, const double* times, std::size_t count, double* y) {
     if (count == 0) return true;
     if (!step_read_ && !read_step(cvode_memory)) return false;
     if (!(times[0] >= earliest_ && times[count - 1] <= latest_)) return false;
-    (this->*sum_many_)(times, count, y);
+    (this->*sum_)(times, count, y);
     return true;
   }
 
@@ -62,14 +55,14 @@ class NordsieckHistory {
  private:
   static constexpr int kMaxOrder = 12;  // CVODE's largest (Adams); BDF stops at 5
 
-  using Sum = void (NordsieckHistory::*)(double s, double* y) const;
-  using SumMany = void (NordsieckHistory::*)(const double* times, std::size_t count, double* y) const;
+  using Sum = void (NordsieckHistory::*)(const double* times, std::size_t count, double* y) const;
 
   bool read_step(void* cvode_memory);
   bool find(void* cvode_memory);
   // y = sum_j s^j z_j; Order and Size are 0 where known at run time only.
   template <int Order, std::size_t Size>
   void sum_of(double s, double* y) const;
+  // The same at each of count times.
   template <int Order, std::size_t Size>
   void sum_many_of(const double* times, std::size_t count, double* y) const;
 
@@ -83,7 +76,6 @@ class NordsieckHistory {
   double earliest_ = 0.0, latest_ = 0.0;  // where CVodeGetDky accepts t
   int order_ = 0;
   Sum sum_ = nullptr;  // for the step's order and the size
-  SumMany sum_many_ = nullptr;
   long package_calls_ = 0;
 };
 
