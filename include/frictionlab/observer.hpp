@@ -62,8 +62,8 @@ class StateValues {
  public:
   static constexpr std::size_t inline_capacity = 8;
   StateValues(const double* values, std::size_t size) : size_(size) {
-    if (size_ > inline_capacity) heap_.reset(new double[size_]);
-    copy_in(values);
+    if (size_ > inline_capacity) copy_to_heap(values);
+    else copy_in(values);
   }
   StateValues(const StateValues& other) : StateValues(other.data(), other.size_) {}
   StateValues(StateValues&& other) noexcept : size_(other.size_), heap_(std::move(other.heap_)) {
@@ -92,6 +92,12 @@ class StateValues {
   // Every sample of a grid comes through here. A copy of a size known at
   // compile time is a few moves with memcpy (GCC calls memmove for std::copy
   // even then): the actuator's state sizes are spelled out.
+  // Out of line, so that a row of the usual size saves no registers for it
+  // (a tenth of recording a sample).
+  [[gnu::noinline, gnu::cold]] void copy_to_heap(const double* values) {
+    heap_.reset(new double[size_]);
+    copy_in(values);
+  }
   void copy_in(const double* values) {
     double* to = size_ > inline_capacity ? heap_.get() : inline_.data();
     switch (size_) {

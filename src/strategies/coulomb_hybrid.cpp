@@ -123,9 +123,14 @@ double CoulombHybrid::velocity(const HybridMode& mode, Instant when, const doubl
 
 HybridProblem::View CoulombHybrid::view(double t, const double* y) const {
   // Every sample of the grid asks it: sliding on the second-order jack, the
-  // commonest case, is two loads.
+  // commonest case, is two loads. The other cases are out of line, so that
+  // this one does not pay their register saves (26 -> 8 instructions).
   if (second_order_ && mode_.friction != FrictionMode::stuck)
     return {y[iv_], mode_.friction, coulomb_.slip_force(mode_.friction)};
+  return view_computed(t, y);
+}
+
+HybridProblem::View CoulombHybrid::view_computed(double t, const double* y) const {
   const Instant when = at(t);
   return {velocity(mode_, when, y), mode_.friction, friction_force(mode_, when, y)};
 }

@@ -90,6 +90,8 @@ class CoulombHybrid : public HybridProblem {
   void enter(const HybridMode& mode);
   HybridMode mode_at_rest(Instant at, const double* y, int stop_side) const;
   Instant at(double t) const { return {t, segment_}; }
+  // view() where the speed or the friction force is computed from the state.
+  [[gnu::noinline]] View view_computed(double t, const double* y) const;
 
   const FrictionSystem& system_;
   const DaeSystem* dae_;

@@ -216,12 +216,11 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
 
     const double t_previous = t;
     double t_step = t;
-    // (An output within round-off of t, left by an event just before it, is no
-    // size for a first step: CVODE would refuse it as too close.)
-    std::size_t ahead = next_output;
-    while (ahead < wanted.size() && wanted[ahead] - t <= 1e-12 * std::max(1.0, std::abs(t))) ++ahead;
-    const double next_wanted = every_step || ahead >= wanted.size() ? stop_time : std::min(wanted[ahead], stop_time);
-    const Integrator::Stop stop = integrator->step(next_wanted, t_step);
+    // The packages size their first step after a restart from the time they
+    // are asked to reach. It is the stop time, never the next output time, so
+    // the steps (and the solution) do not depend on where the output grid
+    // asks to see them: the grid is the interpolant of the same steps.
+    const Integrator::Stop stop = integrator->step(stop_time, t_step);
     if (++steps_without_output > settings.max_steps) throw integrator->too_much_work(settings.max_steps, t_step);
     // The whole run's work is bounded too: restarts (a kink crossed again and
     // again) reset the count above.
@@ -233,11 +232,15 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
         << t_step << " s (" << restarts << " restarts so far; raise --max-work-steps to allow it)";
       throw SolverError(s.str());
     }
-    // The samples this step will take: the grid's points in it and the midpoint guard read.
-    integrator->expect_samples(
-        static_cast<std::size_t>(std::upper_bound(wanted.begin() + static_cast<long>(next_output), wanted.end(), t_step) -
-                                 (wanted.begin() + static_cast<long>(next_output))) +
-        (any_directed ? 1 : 0));
+    // The samples this step will take: the grid's points up to its end and
+    // the midpoint guard read. (Scanned, not searched: a step holds few of the
+    // grid's points; the scan is reused below unless an event cuts the step.)
+    const auto grid_left = wanted.begin() + static_cast<long>(next_output);
+    auto before_step_end = grid_left;
+    while (before_step_end != wanted.end() && *before_step_end < t_step) ++before_step_end;
+    auto through_step_end = before_step_end;
+    while (through_step_end != wanted.end() && *through_step_end == t_step) ++through_step_end;
+    integrator->expect_samples(static_cast<std::size_t>(through_step_end - grid_left) + (any_directed ? 1 : 0));
 
     // Which guard fires first in this step, if any: an armed guard leaving
     // zero in its firing direction, or a root the integrator located.
@@ -309,15 +312,16 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
 
     // The output grid from the integrator's interpolant, the step's points
     // asked in one call; a sample exactly at an event is its left limit.
-    // (Scanned, not searched: a step holds few of the grid's points.)
-    const auto grid_left = wanted.begin() + static_cast<long>(next_output);
-    auto inside = grid_left;
-    while (inside != wanted.end() && *inside < t_reached) ++inside;
+    auto inside = before_step_end;
+    if (fired >= 0)
+      for (inside = grid_left; inside != wanted.end() && *inside < t_reached;) ++inside;
     auto reached = inside;
     while (reached != wanted.end() && *reached == t_reached) ++reached;
     if (inside > grid_left) {
       const auto count = static_cast<std::size_t>(inside - grid_left);
-      grid_states.resize(count * n);
+      // Grown, never shrunk: resizing down and up again zero-filled the rows
+      // each time (9 instructions a sample on Figure 3's grid).
+      if (grid_states.size() < count * n) grid_states.resize(count * n);
       integrator->interpolate_many(&*grid_left, count, n, grid_states.data());
       for (std::size_t i = 0; i < count; ++i) record(grid_left[static_cast<long>(i)], grid_states.data() + i * n);
     }
