@@ -58,6 +58,10 @@ class InputSignal {
     if (kind_ == Kind::step) return piece >= 1 ? to_ : from_;
     return moving_value(t_s, piece);
   }
+  // A held input (a constant, a step) is constant on each piece: held_value
+  // is its value there, with no call (the fixed-step loop's registers rely on it).
+  bool held() const { return kind_ == Kind::constant || kind_ == Kind::step; }
+  double held_value(int piece) const { return kind_ == Kind::step && piece >= 1 ? to_ : from_; }
   // The right limit at t_s (every corner at or before it passed).
   double value_at(double t_s) const;
   // Where the input stops moving one way and starts moving the other, ascending,

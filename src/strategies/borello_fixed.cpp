@@ -62,7 +62,7 @@ class BorelloScheme final : public FixedStepScheme {
   template <class System>
   void advance(const System& system, Instant, double h, const double* y, const double* dydt,
                FrictionDecision&, double* y_next, SolverStats&) {
-    forward_euler(size_, h, y, dydt, y_next);
+    forward_euler(system, h, y, dydt, y_next);
     if (!system.has_inertia()) return;
     // Borello's zero-crossing reset: a slip speed that changes sign (or reaches
     // zero) over the step is set to zero; the friction block decides next step.
@@ -83,7 +83,7 @@ class BorelloScheme final : public FixedStepScheme {
 }  // namespace
 
 std::unique_ptr<Strategy> make_borello_fixed(const StrategySettings& settings) {
-  return make_fixed_step_strategy<BorelloScheme>("borello-fixed", settings, false, [] { return BorelloScheme(); });
+  return make_fixed_step_strategy<BorelloScheme>("borello-fixed", settings, [] { return BorelloScheme(); });
 }
 
 }  // namespace frictionlab

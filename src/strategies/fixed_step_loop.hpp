@@ -13,18 +13,30 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "actuator_on_layout.hpp"
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/strategy.hpp"
 
 namespace frictionlab {
+
+// A system whose state size is a compile-time constant (ActuatorOnLayout)
+// says so; the loop then holds its state in fixed-size local arrays.
+template <class System, class = void>
+struct ConstantStateSize : std::integral_constant<std::size_t, 0> {};
+template <class System>
+struct ConstantStateSize<System, std::void_t<decltype(System::constant_state_size)>>
+    : std::integral_constant<std::size_t, System::constant_state_size> {};
 
 // What a scheme decides at the start of a step.
 struct FrictionDecision {
@@ -42,6 +54,9 @@ struct FrictionDecision {
 // counting its rates() calls; at_stop: the position sits on a stroke end.
 class FixedStepScheme {
  public:
+  // A scheme that needs the jack's speed as a state (it cannot run the
+  // first-order, degraded jack) says so here.
+  static constexpr bool needs_speed_state = false;
   // States the scheme owns beyond the system's (a friction model's internal
   // state), appended to the state vector and reported like the others.
   std::vector<std::string> owned_state_names() const { return {}; }
@@ -52,9 +67,9 @@ class FixedStepScheme {
   // linearisation.hpp's local Jacobian, and may revise the decision it reports;
   // it counts its evaluations in stats).
   template <class System>
-  void advance(const System& /*system*/, Instant, double h, const double* y, const double* dydt,
+  void advance(const System& system, Instant, double h, const double* y, const double* dydt,
                FrictionDecision& /*decision*/, double* y_next, SolverStats& /*stats*/) {
-    forward_euler(size_, h, y, dydt, y_next);
+    forward_euler(system, h, y, dydt, y_next);
   }
   // Explicit schemes get the forward-Euler stability check (and its warning).
   bool explicit_update() const { return true; }
@@ -64,7 +79,12 @@ class FixedStepScheme {
   void set_size(std::size_t size) { size_ = size; }
 
  protected:
-  static void forward_euler(std::size_t size, double h, const double* y, const double* dydt, double* y_next) {
+  // Over the full state: a constant size where the system has one (a scheme
+  // that owns states never runs on such a system: run_fixed_step).
+  template <class System>
+  void forward_euler(const System& /*system*/, double h, const double* y, const double* dydt, double* y_next) const {
+    constexpr std::size_t constant = ConstantStateSize<System>::value;
+    const std::size_t size = constant != 0 ? constant : size_;
     for (std::size_t i = 0; i < size; ++i) {
       double next = y[i] + h * dydt[i];
       // Kept scalar: the rates were just stored one double at a time, and a
@@ -88,10 +108,15 @@ SolverError non_finite_state(const StateLayout& layout, std::size_t i, double t_
                              bool beyond_stability_bound);
 }  // namespace fixed_step
 
-// A run needing more than max_work_steps steps is refused before it starts.
-template <class System, class Scheme>
-RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Observer& observer,
-                         double max_work_steps = 1e15) {
+namespace fixed_step {
+
+// The loop; Size is the state's size where it is known at compile time (and
+// the scheme owns no state), else 0. With a constant size the state, the next
+// state and the rates are local arrays whose address the loop never hands to
+// a call it cannot see into, so the compiler can keep them in registers: the
+// observer is given a copy, the run's initial state comes through a copy.
+template <std::size_t Size, class System, class Scheme>
+RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer& observer, double max_work_steps) {
   StateLayout layout = system.state_layout();
   const std::vector<std::string> owned = scheme.owned_state_names();
   layout.names.insert(layout.names.end(), owned.begin(), owned.end());
@@ -103,7 +128,7 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
   }
 
   const bool second_order = system.has_inertia();
-  const std::size_t n = layout.names.size();
+  const std::size_t n = Size != 0 ? Size : layout.names.size();
   scheme.set_size(n);
   const std::size_t ix = system.position_index();
   const std::size_t iv = system.velocity_index();
@@ -126,72 +151,120 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
   const double no_more_outputs = std::numeric_limits<double>::infinity();
   double next_output_s = wanted.empty() ? no_more_outputs : wanted[0];
 
-  std::vector<double> y_storage(n), y_next_storage(n), dydt_storage(n, 0.0), y_out(n);
-  double* y = y_storage.data();
-  double* y_next = y_next_storage.data();
-  double* const dydt = dydt_storage.data();
-  system.initial_state(y);
-  scheme.initial_owned_state(y + system.state_size());
+  constexpr std::size_t local_size = Size != 0 ? Size : 1;
+  std::array<double, local_size> y_local{}, y_next_local{}, dydt_local{};
+  std::vector<double> y_storage(Size != 0 ? 0 : n), y_next_storage(Size != 0 ? 0 : n),
+      dydt_storage(Size != 0 ? 0 : n, 0.0), y_out(n);
+  double* y = Size != 0 ? y_local.data() : y_storage.data();
+  double* y_next = Size != 0 ? y_next_local.data() : y_next_storage.data();
+  double* const dydt = Size != 0 ? dydt_local.data() : dydt_storage.data();
+  system.initial_state(y_out.data());
+  scheme.initial_owned_state(y_out.data() + system.state_size());
+  #pragma GCC unroll 8
+  for (std::size_t i = 0; i < n; ++i) y[i] = y_out[i];
+  // What the observer is given: the state itself, or with a constant size a
+  // copy of it (its address stays in the loop).
+  auto recordable = [&](const double* state) -> const double* {
+    if constexpr (Size == 0) {
+      return state;
+    } else {
+      #pragma GCC unroll 8
+      for (std::size_t i = 0; i < Size; ++i) y_out[i] = state[i];
+      return y_out.data();
+    }
+  };
   bool at_stop = false;
   FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k = 0
   double t = 0.0;
 
-  for (long k = 0; k <= step_count; ++k) {
-    if (k == step_count) t = t_end;
-    while (k >= next_jump_step) {
-      ++jumps_passed;
-      next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
-    }
-    const Instant at{t, static_cast<int>(jumps_passed)};
-
-    FrictionDecision decision = scheme.decide(system, at, y, at_stop, dydt, result.stats.rhs_evals);
-
-    // The mode at t = 0 is the initial condition, not an event.
-    auto log_mode_change = [&] {
+  // The steps come in two kinds. A quiet step passes no input corner, changes
+  // no mode, reaches no output time, ends finite and is not the last: it is
+  // arithmetic only, and the inner loop takes such steps one after another
+  // with no call in between (a call would make the compiler keep the state in
+  // memory across the whole loop: every vector register is the callee's to
+  // overwrite). Any other step leaves the inner loop for the outer one, which
+  // logs its mode change, records its outputs or reports its failure.
+  const bool quiet_outputs = !every_step;
+  long k = 0;
+  for (;;) {
+    if (k == step_count) {
+      t = t_end;
+      while (k >= next_jump_step) {
+        ++jumps_passed;
+        next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
+      }
+      const FrictionDecision decision =
+          scheme.decide(system, Instant{t, static_cast<int>(jumps_passed)}, y, at_stop, dydt, result.stats.rhs_evals);
       if (k > 0 && decision.mode != previous_mode) {
+        // The mode at t = 0 is the initial condition, not an event.
         const bool stopped_at_stroke_end = at_stop && decision.mode == FrictionMode::stuck;
-        observer.on_event(
-            {t, previous_mode, decision.mode, fixed_step::transition_cause(previous_mode, stopped_at_stroke_end)});
+        observer.on_event({t, previous_mode, decision.mode, transition_cause(previous_mode, stopped_at_stroke_end)});
         ++result.stats.events;
       }
-      previous_mode = decision.mode;
-    };
-
-    if (k == step_count) {
-      log_mode_change();
       if (every_step || next_output < wanted.size())
-        observer.record({t, y, n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
-      result.final_state.assign(y, y + n);
+        observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+      result.final_state.resize(n);
+      #pragma GCC unroll 8
+      for (std::size_t i = 0; i < n; ++i) result.final_state[i] = y[i];
       result.final_velocity_m_per_s = decision.velocity_m_per_s;
       result.final_mode = decision.mode;
-      break;
+      return result;
     }
 
-    const double t_next = k + 1 == step_count ? t_end : static_cast<double>(k + 1) * h;
-    const double hk = t_next - t;
-    scheme.advance(system, at, hk, y, dydt, decision, y_next, result.stats);
-    log_mode_change();  // after the update, which an implicit scheme may revise the decision in
+    FrictionDecision decision{};
+    bool was_at_stop = false, finite = true;
+    double t_next = 0.0, hk = 0.0;
+    for (;;) {
+      while (k >= next_jump_step) {
+        ++jumps_passed;
+        next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
+      }
+      const Instant at{t, static_cast<int>(jumps_passed)};
+      decision = scheme.decide(system, at, y, at_stop, dydt, result.stats.rhs_evals);
+      t_next = k + 1 == step_count ? t_end : static_cast<double>(k + 1) * h;
+      hk = t_next - t;
+      // (An implicit scheme may revise the decision in its update.)
+      scheme.advance(system, at, hk, y, dydt, decision, y_next, result.stats);
 
-    at_stop = std::abs(y_next[ix]) >= stroke;
-    bool clamped_into_stop = false;
-    if (at_stop) {
-      const double side = sgn(y_next[ix]);
-      y_next[ix] = side * stroke;
-      if (second_order && y_next[iv] * side > 0.0) y_next[iv] = 0.0;
-      clamped_into_stop = decision.velocity_m_per_s * side > 0.0;
+      was_at_stop = at_stop;
+      at_stop = std::abs(y_next[ix]) >= stroke;
+      bool clamped_into_stop = false;
+      if (at_stop) {
+        const double side = sgn(y_next[ix]);
+        y_next[ix] = side * stroke;
+        if (second_order && y_next[iv] * side > 0.0) y_next[iv] = 0.0;
+        clamped_into_stop = decision.velocity_m_per_s * side > 0.0;
+      }
+      scheme.end_step(decision, clamped_into_stop);
+      // A non-finite state is a failure, never a result (beyond the bound: the scheme diverged).
+      // (The sum is finite unless a state is not, or all are near the largest double.)
+      double sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) sum += y_next[i];
+      finite = std::isfinite(sum);
+
+      const bool quiet = finite && (k == 0 || decision.mode == previous_mode) && quiet_outputs &&
+                         !(next_output_s < t_next) && k + 1 < step_count;
+      if (!quiet) break;
+      previous_mode = decision.mode;
+      #pragma GCC unroll 8
+      for (std::size_t i = 0; i < n; ++i) y[i] = y_next[i];
+      t = t_next;
+      ++result.stats.steps;
+      ++k;
     }
-    scheme.end_step(decision, clamped_into_stop);
-    // A non-finite state is a failure, never a result (beyond the bound: the scheme diverged).
-    // (The sum is finite unless a state is not, or all are near the largest double.)
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += y_next[i];
-    if (!std::isfinite(sum))
+
+    if (k > 0 && decision.mode != previous_mode) {
+      const bool stopped_at_stroke_end = was_at_stop && decision.mode == FrictionMode::stuck;
+      observer.on_event({t, previous_mode, decision.mode, transition_cause(previous_mode, stopped_at_stroke_end)});
+      ++result.stats.events;
+    }
+    previous_mode = decision.mode;
+    if (!finite)
       for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(y_next[i]))
-          throw fixed_step::non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
+        if (!std::isfinite(y_next[i])) throw non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
 
     if (every_step) {
-      observer.record({t, y, n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+      observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
     } else {
       // The scheme's own interpolant: states move linearly across a step; the
       // first-order speed and the friction force are constant over it.
@@ -202,11 +275,32 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
         observer.record({next_output_s, y_out.data(), n, v_out, decision.mode, decision.friction_N});
       }
     }
-    std::swap(y, y_next);
+    if constexpr (Size == 0) {
+      std::swap(y, y_next);
+    } else {
+      #pragma GCC unroll 8
+      for (std::size_t i = 0; i < Size; ++i) y[i] = y_next[i];
+    }
     t = t_next;
     ++result.stats.steps;
+    ++k;
   }
-  return result;
+}
+
+}  // namespace fixed_step
+
+// A run needing more than max_work_steps steps is refused before it starts.
+template <class System, class Scheme>
+RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Observer& observer,
+                         double max_work_steps = 1e15) {
+  constexpr std::size_t size = ConstantStateSize<System>::value;
+  if constexpr (size != 0) {
+    if (!scheme.owned_state_names().empty())
+      throw std::logic_error("a scheme that owns states runs on the system's own layout, not a constant one");
+    return fixed_step::run_loop<size>(system, scheme, step_s, observer, max_work_steps);
+  } else {
+    return fixed_step::run_loop<0>(system, scheme, step_s, observer, max_work_steps);
+  }
 }
 
 // A fixed-step method: a fresh scheme per run on the shared loop, run on the
@@ -215,20 +309,22 @@ template <class Scheme>
 class FixedStepStrategy : public Strategy {
  public:
   using SchemeFor = std::function<Scheme()>;
-  // needs_speed_state: the scheme cannot run the first-order (degraded) jack.
-  FixedStepStrategy(std::string name, const StrategySettings& settings, bool needs_speed_state, SchemeFor make)
+  FixedStepStrategy(std::string name, const StrategySettings& settings, SchemeFor make)
       : name_(std::move(name)),
         step_s_(settings.step_s),
         max_work_steps_(settings.max_work_steps),
-        needs_speed_state_(needs_speed_state),
         make_(std::move(make)) {}
   std::string name() const override { return name_; }
   RunResult run(const FrictionSystem& system, Observer& observer) const override {
-    if (needs_speed_state_) require_speed_state(system, name_);
+    if (Scheme::needs_speed_state) require_speed_state(system, name_);
     else require_inertia(system, name_);
     Scheme scheme = make_();
-    if (const auto* actuator = dynamic_cast<const Actuator*>(&system))
-      return run_fixed_step(*actuator, scheme, step_s_, observer, max_work_steps_);
+    if (const auto* actuator = dynamic_cast<const Actuator*>(&system)) {
+      if (!scheme.owned_state_names().empty()) return run_fixed_step(*actuator, scheme, step_s_, observer, max_work_steps_);
+      return with_constant_layout<Scheme::needs_speed_state>(*actuator, [&](const auto& on_layout) {
+        return run_fixed_step(on_layout, scheme, step_s_, observer, max_work_steps_);
+      });
+    }
     return run_fixed_step(system, scheme, step_s_, observer, max_work_steps_);
   }
 
@@ -236,14 +332,13 @@ class FixedStepStrategy : public Strategy {
   std::string name_;
   double step_s_;
   double max_work_steps_;
-  bool needs_speed_state_;
   SchemeFor make_;
 };
 
 template <class Scheme>
 std::unique_ptr<Strategy> make_fixed_step_strategy(std::string name, const StrategySettings& settings,
-                                                   bool needs_speed_state, std::function<Scheme()> make) {
-  return std::make_unique<FixedStepStrategy<Scheme>>(std::move(name), settings, needs_speed_state, std::move(make));
+                                                   std::function<Scheme()> make) {
+  return std::make_unique<FixedStepStrategy<Scheme>>(std::move(name), settings, std::move(make));
 }
 
 // A stuck contact at a stroke end pushed into the stop stays, whatever |FA|.

@@ -15,6 +15,7 @@ namespace {
 
 class KarnoppScheme final : public FixedStepScheme {
  public:
+  static constexpr bool needs_speed_state = true;
   explicit KarnoppScheme(double band) : band_(band) {}
 
   template <class System>
@@ -45,7 +46,7 @@ class KarnoppScheme final : public FixedStepScheme {
 
 std::unique_ptr<Strategy> make_karnopp_fixed(const StrategySettings& settings) {
   const double band = settings.method_parameter("karnopp_band_m_per_s");
-  return make_fixed_step_strategy<KarnoppScheme>("karnopp-fixed", settings, true, [band] { return KarnoppScheme(band); });
+  return make_fixed_step_strategy<KarnoppScheme>("karnopp-fixed", settings, [band] { return KarnoppScheme(band); });
 }
 
 }  // namespace frictionlab

@@ -34,6 +34,7 @@ namespace {
 
 class KikuuweScheme final : public FixedStepScheme {
  public:
+  static constexpr bool needs_speed_state = true;
   // The provisional decision (the mode the step starts in) and f(y, 0); the
   // step's own friction is decided by advance().
   // (Reported as such only for the run's last sample, which takes no step.)
@@ -129,7 +130,7 @@ class KikuuweScheme final : public FixedStepScheme {
 }  // namespace
 
 std::unique_ptr<Strategy> make_kikuuwe_fixed(const StrategySettings& settings) {
-  return make_fixed_step_strategy<KikuuweScheme>("kikuuwe-fixed", settings, true, [] { return KikuuweScheme(); });
+  return make_fixed_step_strategy<KikuuweScheme>("kikuuwe-fixed", settings, [] { return KikuuweScheme(); });
 }
 
 }  // namespace frictionlab

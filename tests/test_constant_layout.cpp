@@ -1,0 +1,103 @@
+// The fixed-step loop runs the actuator on a layout known at compile time
+// where its right-hand side has no call (held inputs, linear flow law), and on
+// its own run-time layout elsewhere and on any other system. The two are the
+// same arithmetic in the same order: a run through either gives the same
+// trajectory, counters and events, bit for bit, on each of the six layouts the model has.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+#include "frictionlab/actuator.hpp"
+#include "frictionlab/strategy.hpp"
+#include "support.hpp"
+
+using namespace frictionlab;
+
+namespace {
+
+// The actuator seen only through FrictionSystem: the loop cannot know it is
+// one, so it runs on the run-time layout and the virtual right-hand side.
+class ThroughTheInterface final : public FrictionSystem {
+ public:
+  explicit ThroughTheInterface(const Actuator& a) : a_(a) {}
+  std::string name() const override { return a_.name(); }
+  std::size_t state_size() const override { return a_.state_size(); }
+  std::vector<std::string> state_names() const override { return a_.state_names(); }
+  std::vector<double> state_scales() const override { return a_.state_scales(); }
+  void initial_state(double* y) const override { a_.initial_state(y); }
+  double t_end_s() const override { return a_.t_end_s(); }
+  std::vector<double> input_discontinuities_s() const override { return a_.input_discontinuities_s(); }
+  bool has_inertia() const override { return a_.has_inertia(); }
+  std::size_t position_index() const override { return a_.position_index(); }
+  std::size_t velocity_index() const override { return a_.velocity_index(); }
+  double mass_kg() const override { return a_.mass_kg(); }
+  double equivalent_damping_N_s_per_m() const override { return a_.equivalent_damping_N_s_per_m(); }
+  CoulombFriction friction() const override { return a_.friction(); }
+  double stroke_limit_m() const override { return a_.stroke_limit_m(); }
+  double active_force_N(Instant at, const double* y) const override { return a_.active_force_N(at, y); }
+  void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
+    a_.rates(at, y, friction_N, dydt);
+  }
+  bool rates_jacobian(Instant at, const double* y, double* j) const override { return a_.rates_jacobian(at, y, j); }
+
+ private:
+  const Actuator& a_;
+};
+
+using Layout = std::tuple<bool, bool, bool>;  // integral term, second-order jack, compressible oil
+
+class EveryLayout : public ::testing::TestWithParam<std::tuple<const char*, Layout>> {};
+
+TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
+  const auto& [method, layout] = GetParam();
+  const auto& [integral, second_order, compressible] = layout;
+  if (!second_order && std::string(method) != "borello-fixed") GTEST_SKIP() << method << " needs the jack's speed";
+  if (!second_order && compressible) GTEST_SKIP() << "the first-order jack has incompressible oil";
+  ActuatorParameters p;
+  p.jack_mass_kg = 1.0;
+  p.t_end_s = 0.05;
+  if (integral) p.integral_gain_A_per_m_s = 200.0;
+  if (compressible) p.bulk_modulus_Pa = 1e9;
+  p.load_force_N = 2000.0;  // a held load, so that the force balance has every term
+  const Actuator actuator(p, second_order ? JackModel::second_order : JackModel::first_order);
+  ASSERT_TRUE(actuator.held_inputs_linear_flow());
+  StrategySettings settings;
+  settings.step_s = compressible ? 1e-7 : 1e-6;
+  const auto strategy = make_strategy(method, settings);
+  const auto direct = frictionlab::testing::run(*strategy, actuator, 1e-4);
+  const auto general = frictionlab::testing::run(*strategy, ThroughTheInterface(actuator), 1e-4);
+  EXPECT_EQ(direct.result.final_state, general.result.final_state);
+  EXPECT_EQ(direct.result.stats.steps, general.result.stats.steps);
+  EXPECT_EQ(direct.result.stats.rhs_evals, general.result.stats.rhs_evals);
+  ASSERT_EQ(direct.trajectory.rows.size(), general.trajectory.rows.size());
+  for (std::size_t r = 0; r < direct.trajectory.rows.size(); ++r) {
+    const auto &a = direct.trajectory.rows[r], &b = general.trajectory.rows[r];
+    ASSERT_EQ(a.state.size(), b.state.size());
+    for (std::size_t i = 0; i < a.state.size(); ++i) ASSERT_EQ(a.state[i], b.state[i]) << "row " << r << " state " << i;
+    ASSERT_EQ(a.friction_N, b.friction_N) << "row " << r;
+    ASSERT_EQ(a.mode, b.mode) << "row " << r;
+  }
+  ASSERT_EQ(direct.trajectory.events.size(), general.trajectory.events.size());
+  EXPECT_GT(direct.trajectory.events.size(), 0u);
+  for (std::size_t k = 0; k < direct.trajectory.events.size(); ++k) {
+    EXPECT_EQ(direct.trajectory.events[k].t_s, general.trajectory.events[k].t_s);
+    EXPECT_EQ(direct.trajectory.events[k].cause, general.trajectory.events[k].cause);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    FixedStepMethods, EveryLayout,
+    ::testing::Combine(::testing::Values("borello-fixed", "karnopp-fixed", "kikuuwe-fixed"),
+                       ::testing::Combine(::testing::Bool(), ::testing::Bool(), ::testing::Bool())),
+    [](const auto& info) {
+      std::string name = std::get<0>(info.param);
+      for (char& c : name)
+        if (c == '-') c = '_';
+      const Layout& layout = std::get<1>(info.param);
+      return name + (std::get<0>(layout) ? "_integral" : "") +
+             (std::get<1>(layout) ? "_second_order" : "_first_order") +
+             (std::get<2>(layout) ? "_compressible" : "_incompressible");
+    });
+
+}  // namespace
