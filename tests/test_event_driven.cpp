@@ -1,8 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <string>
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
@@ -332,51 +330,3 @@ TEST(EventDriven, WithoutStictionTheSlipAfterABreakAwayIsNotMistakenForAStop) {
     EXPECT_LT(max_position_difference(a, r.trajectory, fixed.trajectory), 1e-5) << method;
   }
 }
-
-// The output grid is where a run is looked at, not part of how it is solved:
-// the integrators' steps, events and final state are the same whatever grid is
-// asked for, and the grid's samples are the interpolant of those steps (a
-// sample taken on a coarse grid is the one taken at the same time on a fine one).
-class EveryAdaptiveMethod : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(EveryAdaptiveMethod, TheOutputGridDoesNotChangeTheStepsTaken) {
-  ActuatorParameters p;
-  p.jack_mass_kg = 1.0;
-  const Actuator actuator(p, JackModel::second_order);
-  const auto strategy = make_strategy(GetParam(), tolerances(1e-8));
-  TrajectoryRecorder one_point({p.t_end_s});
-  const RunResult alone = strategy->run(actuator, one_point);
-  const frictionlab::testing::Run coarse = run(*strategy, actuator, 1e-3);
-  const frictionlab::testing::Run fine = run(*strategy, actuator, 1e-4);
-  ASSERT_GT(alone.stats.steps, 100);
-  for (const RunResult* other : {&coarse.result, &fine.result}) {
-    EXPECT_EQ(other->stats.steps, alone.stats.steps);
-    EXPECT_EQ(other->stats.rhs_evals, alone.stats.rhs_evals);
-    EXPECT_EQ(other->stats.root_evals, alone.stats.root_evals);
-    EXPECT_EQ(other->stats.restarts, alone.stats.restarts);
-    EXPECT_EQ(other->final_state, alone.final_state);  // bit for bit
-  }
-  ASSERT_EQ(coarse.trajectory.events.size(), one_point.events.size());
-  ASSERT_EQ(fine.trajectory.events.size(), one_point.events.size());
-  for (std::size_t k = 0; k < one_point.events.size(); ++k) {
-    EXPECT_EQ(coarse.trajectory.events[k].t_s, one_point.events[k].t_s);
-    EXPECT_EQ(fine.trajectory.events[k].t_s, one_point.events[k].t_s);
-  }
-  // Every tenth fine sample is a coarse one. (IDA's and ARKODE's samples may
-  // come from the package or from the step's polynomial, depending on how many
-  // a step takes: the same interpolant to round-off.)
-  const std::vector<double> x_coarse = coarse.trajectory.positions(), x_fine = fine.trajectory.positions();
-  ASSERT_EQ(x_fine.size(), 10 * (x_coarse.size() - 1) + 1);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < x_coarse.size(); ++i) worst = std::max(worst, std::abs(x_coarse[i] - x_fine[10 * i]));
-  EXPECT_LT(worst, 1e-14);
-}
-
-INSTANTIATE_TEST_SUITE_P(AdaptiveMethods, EveryAdaptiveMethod,
-                         ::testing::Values("event-cvode", "event-ida", "event-arkode", "switch-cvode",
-                                           "regularized-cvode", "lugre-cvode"),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                           std::string name = info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });

@@ -130,19 +130,21 @@ class Actuator final : public FrictionSystem {
   // The right-hand side and its parts on a layout L: the actuator's own
   // (ActuatorLayout, read at run time) or a ConstantActuatorLayout equal to it.
   // The one transcription of each; the overrides above call them on layout_.
+  // (Always inlined: as templates they grew past GCC's inlining limits, and
+  // the calls between them cost the event-driven runs 0.5 %.)
   // (A state is absent where its index is negative: no speed state is the
   // first-order jack, no pressure state incompressible oil.)
   template <class L>
-  double unsaturated_current_on(const L& l, Instant at, const double* y, double velocity_m_per_s) const;
+  [[gnu::always_inline]] inline double unsaturated_current_on(const L& l, Instant at, const double* y, double velocity_m_per_s) const;
   template <class L>
-  double load_pressure_on(const L& l, const double* y, double velocity_m_per_s) const;
+  [[gnu::always_inline]] inline double load_pressure_on(const L& l, const double* y, double velocity_m_per_s) const;
   template <class L>
-  double active_force_on(const L& l, Instant at, const double* y) const;
+  [[gnu::always_inline]] inline double active_force_on(const L& l, Instant at, const double* y) const;
   template <class L>
-  void signal_chain_rates_on(const L& l, Instant at, const double* y, double velocity_m_per_s, double load_pressure_Pa,
+  [[gnu::always_inline]] inline void signal_chain_rates_on(const L& l, Instant at, const double* y, double velocity_m_per_s, double load_pressure_Pa,
                              double* dydt) const;
   template <class L>
-  void rates_on(const L& l, Instant at, const double* y, double friction_N, double* dydt) const;
+  [[gnu::always_inline]] inline void rates_on(const L& l, Instant at, const double* y, double friction_N, double* dydt) const;
   // Whether the inputs are held and the flow law linear (a ConstantActuatorLayout may then be used).
   bool held_inputs_linear_flow() const { return command_.held() && load_.held() && p_.flow_law == FlowLaw::linear; }
 
@@ -150,11 +152,11 @@ class Actuator final : public FrictionSystem {
   // The inputs and the flow law on a layout L: inline where L says they are
   // held and linear, else the general ones.
   template <class L>
-  double command_on(const L& l, Instant at) const;
+  [[gnu::always_inline]] inline double command_on(const L& l, Instant at) const;
   template <class L>
-  double load_on(const L& l, Instant at, double position_m) const;
+  [[gnu::always_inline]] inline double load_on(const L& l, Instant at, double position_m) const;
   template <class L>
-  double flow_on(const L& l, double spool_m, double load_pressure_Pa) const;
+  [[gnu::always_inline]] inline double flow_on(const L& l, double spool_m, double load_pressure_Pa) const;
   double orifice_flow_m3_per_s(double spool_m, double load_pressure_Pa) const;
   double incompressible_orifice_pressure_Pa(double spool_m, double velocity_m_per_s) const;
 

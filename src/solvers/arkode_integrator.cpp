@@ -81,8 +81,8 @@ class ArkodeIntegrator : public SundialsIntegrator {
     t_ = t;
   }
 
-  Stop step(double toward, double& t_reached) override {
-    const int flag = ARKStepEvolve(memory(), toward, y_, &t_, ARK_ONE_STEP);
+  Stop step(double next_output, double& t_reached) override {
+    const int flag = ARKStepEvolve(memory(), next_output, y_, &t_, ARK_ONE_STEP);
     counted_ = true;
     throw_callback_error("ARKStepEvolve", t_);
     check(flag, "ARKStepEvolve", Package::arkode, t_, &data_.solver_message);

@@ -72,10 +72,10 @@ class CvodeIntegrator : public SundialsIntegrator {
     history_.forget();
   }
 
-  Stop step(double toward, double& t_reached) override {
+  Stop step(double next_output, double& t_reached) override {
     new_polynomial();
     history_.new_step();
-    const int flag = CVode(memory_.get(), toward, y_, &t_, CV_ONE_STEP);
+    const int flag = CVode(memory_.get(), next_output, y_, &t_, CV_ONE_STEP);
     counted_ = true;
     throw_callback_error("CVode", t_);
     check(flag, "CVode", Package::cvode, t_, &data_.solver_message);

@@ -130,9 +130,9 @@ class IdaIntegrator : public SundialsIntegrator {
     new_polynomial();
   }
 
-  Stop step(double toward, double& t_reached) override {
+  Stop step(double next_output, double& t_reached) override {
     new_polynomial();
-    const int flag = IDASolve(memory_.get(), toward, &t_, yy_, yp_, IDA_ONE_STEP);
+    const int flag = IDASolve(memory_.get(), next_output, &t_, yy_, yp_, IDA_ONE_STEP);
     counted_ = true;
     throw_callback_error("IDASolve", t_);
     check(flag, "IDASolve", Package::ida, t_, &data_.solver_message);

@@ -66,9 +66,9 @@ class Integrator {
   // steps past stop_time.
   virtual void restart(double t, const double* y, const std::vector<int>& root_directions, double stop_time) = 0;
   // One internal step (or up to a root or the stop time); t is where it stopped.
-  // toward: a time ahead that the caller will stop at (the event loop passes
-  // its stop time); the packages size their first step after a restart from it.
-  virtual Stop step(double toward, double& t) = 0;
+  // next_output is the next time the caller wants a solution at: the packages
+  // size their first step after a restart from it.
+  virtual Stop step(double next_output, double& t) = 0;
   // The solution where the last step() stopped.
   virtual const double* state() const = 0;
   // The integrator's own interpolant at t inside the last internal step.

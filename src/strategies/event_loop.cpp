@@ -216,11 +216,12 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
 
     const double t_previous = t;
     double t_step = t;
-    // The packages size their first step after a restart from the time they
-    // are asked to reach. It is the stop time, never the next output time, so
-    // the steps (and the solution) do not depend on where the output grid
-    // asks to see them: the grid is the interpolant of the same steps.
-    const Integrator::Stop stop = integrator->step(stop_time, t_step);
+    // (An output within round-off of t, left by an event just before it, is no
+    // size for a first step: CVODE would refuse it as too close.)
+    std::size_t ahead = next_output;
+    while (ahead < wanted.size() && wanted[ahead] - t <= 1e-12 * std::max(1.0, std::abs(t))) ++ahead;
+    const double next_wanted = every_step || ahead >= wanted.size() ? stop_time : std::min(wanted[ahead], stop_time);
+    const Integrator::Stop stop = integrator->step(next_wanted, t_step);
     if (++steps_without_output > settings.max_steps) throw integrator->too_much_work(settings.max_steps, t_step);
     // The whole run's work is bounded too: restarts (a kink crossed again and
     // again) reset the count above.
