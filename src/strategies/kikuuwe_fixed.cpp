@@ -19,7 +19,9 @@
 // viscous CJ, the oil spring) is implicit, which removes forward Euler's
 // 2M/Ceq bound; the stops are the loop's.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 
 #include <Eigen/Dense>
 
@@ -84,10 +86,15 @@ class KikuuweScheme final : public FixedStepScheme {
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i)
         iteration_[i + j * n] = -h * jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) + (i == j ? 1.0 : 0.0);
-    lu_.factor<Size>(iteration_, n);
+    // The actuator's Jacobian is constant between its kinks, and the step
+    // takes a few values only (t_next - t rounds differently from step to
+    // step): most steps factor a matrix that a recent step factored already.
+    // The factorisation depends on nothing else, so one is reused when its
+    // matrix is the same bit for bit.
+    const SmallLu& lu = factorisation_of<Size>(n);
     for (std::size_t i = 0; i < n; ++i) c_[i] = h * (c_[i] - a_[i]), a_[i] *= h;
-    lu_.solve<Size>(a_.data());
-    lu_.solve<Size>(c_.data());
+    lu.solve<Size>(a_.data());
+    lu.solve<Size>(c_.data());
     const std::vector<double>& a = a_;
     const std::vector<double>& c = c_;
     stats.rhs_evals += 2;  // f(y, 0), f(y, 1)
@@ -120,11 +127,31 @@ class KikuuweScheme final : public FixedStepScheme {
     decision = {friction, y_next[iv], mode};
   }
 
+  // The factors of iteration_, from the cache or factored into it.
+  template <std::size_t Size>
+  const SmallLu& factorisation_of(std::size_t n) {
+    // (A constant size where there is one: the comparison is then inline.)
+    const std::size_t bytes = (Size != 0 ? Size * Size : n * n) * sizeof(double);
+    for (Factored& f : factored_)
+      if (f.matrix.size() == n * n && std::memcmp(f.matrix.data(), iteration_.data(), bytes) == 0) return f.lu;
+    Factored& f = factored_[next_slot_];
+    next_slot_ = (next_slot_ + 1) % factored_.size();
+    f.matrix = iteration_;
+    f.lu.factor<Size>(iteration_, n);
+    return f.lu;
+  }
+
   bool at_stop_ = false;
   SlipJacobian jacobian_;
   std::vector<double> a_, c_;  // h f(y, 0) then its solve; likewise for h df/dFF
   std::vector<double> iteration_;
-  SmallLu lu_;
+  // The last few factorisations and the matrices they are of.
+  struct Factored {
+    std::vector<double> matrix;
+    SmallLu lu;
+  };
+  std::array<Factored, 4> factored_;
+  std::size_t next_slot_ = 0;
 };
 
 }  // namespace
