@@ -12,7 +12,7 @@ namespace {
 class BorelloScheme final : public FixedStepScheme {
  public:
   template <class System>
-  FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
+  [[gnu::always_inline]] FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
                           long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     // The active force is evaluated only where the block needs it (not in plain
@@ -60,7 +60,7 @@ class BorelloScheme final : public FixedStepScheme {
   }
 
   template <class System>
-  void advance(const System& system, Instant, double h, const double* y, const double* dydt,
+  [[gnu::always_inline]] void advance(const System& system, Instant, double h, const double* y, const double* dydt,
                FrictionDecision&, double* y_next, SolverStats&) {
     forward_euler(system, h, y, dydt, y_next);
     if (!system.has_inertia()) return;

@@ -46,7 +46,9 @@ struct FrictionDecision {
 };
 
 // What every scheme has unless it says otherwise. A scheme derives from this
-// and defines (templates over the system type, called on the concrete types):
+// and defines (templates over the system type, called on the concrete types;
+// an explicit scheme marks them always_inline, so that the loop's quiet steps
+// hold no call and its state stays in registers):
 //   template <class System> FrictionDecision decide(const System&, Instant at,
 //       const double* y, bool at_stop, double* dydt, long& rhs_evals);
 // which decides the friction at the start of the step and leaves in dydt the
@@ -67,7 +69,7 @@ class FixedStepScheme {
   // linearisation.hpp's local Jacobian, and may revise the decision it reports;
   // it counts its evaluations in stats).
   template <class System>
-  void advance(const System& system, Instant, double h, const double* y, const double* dydt,
+  [[gnu::always_inline]] void advance(const System& system, Instant, double h, const double* y, const double* dydt,
                FrictionDecision& /*decision*/, double* y_next, SolverStats& /*stats*/) {
     forward_euler(system, h, y, dydt, y_next);
   }

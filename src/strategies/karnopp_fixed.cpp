@@ -19,7 +19,7 @@ class KarnoppScheme final : public FixedStepScheme {
   explicit KarnoppScheme(double band) : band_(band) {}
 
   template <class System>
-  FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
+  [[gnu::always_inline]] FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
                           long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
