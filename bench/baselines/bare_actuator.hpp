@@ -62,10 +62,11 @@ struct BareActuator {
 // The paper's fixed-step scheme (forward Euler, the friction block, Borello's
 // reset, the stroke clamp) as one loop; returns the final state.
 std::vector<double> bare_borello_fixed(const BareActuator& plant, double step_s, long& steps);
-// The same loop with the two things a loop over any configured system cannot
-// avoid: the state in memory, found through a run-time layout, and the
-// right-hand side out of line. What it costs beyond the bare loop is the floor
-// of the library's loop; the rest is the library's generality.
+// The same loop as a loop over a system configured at run time is written:
+// the state in memory, found through a run-time layout, and the right-hand
+// side out of line. What it costs beyond the bare loop is what that pays; the
+// library's loop no longer does on the actuator, whose layout it compiles in
+// (src/strategies/actuator_on_layout.hpp, docs/performance.md).
 std::vector<double> bare_borello_fixed_through_memory(const BareActuator& plant, double step_s, long& steps);
 
 // The Coulomb hybrid model on CVODE in its normal mode, returning at each

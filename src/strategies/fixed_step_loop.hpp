@@ -179,9 +179,9 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
   FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k = 0
   double t = 0.0;
 
-  // The steps come in two kinds. A quiet step passes no input corner, changes
-  // no mode, reaches no output time, ends finite and is not the last: it is
-  // arithmetic only, and the inner loop takes such steps one after another
+  // The steps come in two kinds. A quiet step changes no mode, reaches no
+  // output time, ends finite and is not the last (an input corner it passes
+  // is only a counter): it is arithmetic only, and the inner loop takes such steps one after another
   // with no call in between (a call would make the compiler keep the state in
   // memory across the whole loop: every vector register is the callee's to
   // overwrite). Any other step leaves the inner loop for the outer one, which
