@@ -7,6 +7,7 @@
 
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/strategy.hpp"
@@ -52,8 +53,6 @@ class EveryLayout : public ::testing::TestWithParam<std::tuple<const char*, Layo
 TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
   const auto& [method, layout] = GetParam();
   const auto& [integral, second_order, compressible] = layout;
-  if (!second_order && std::string(method) != "borello-fixed") GTEST_SKIP() << method << " needs the jack's speed";
-  if (!second_order && compressible) GTEST_SKIP() << "the first-order jack has incompressible oil";
   ActuatorParameters p;
   p.jack_mass_kg = 1.0;
   p.t_end_s = 0.05;
@@ -86,18 +85,30 @@ TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    FixedStepMethods, EveryLayout,
-    ::testing::Combine(::testing::Values("borello-fixed", "karnopp-fixed", "kikuuwe-fixed"),
-                       ::testing::Combine(::testing::Bool(), ::testing::Bool(), ::testing::Bool())),
-    [](const auto& info) {
-      std::string name = std::get<0>(info.param);
-      for (char& c : name)
-        if (c == '-') c = '_';
-      const Layout& layout = std::get<1>(info.param);
-      return name + (std::get<0>(layout) ? "_integral" : "") +
-             (std::get<1>(layout) ? "_second_order" : "_first_order") +
-             (std::get<2>(layout) ? "_compressible" : "_incompressible");
-    });
+// Every layout each scheme runs: the six the model has for borello-fixed (a
+// first-order jack has incompressible oil), the four second-order ones for the
+// schemes that need the jack's speed.
+std::vector<std::tuple<const char*, Layout>> layouts_each_scheme_runs() {
+  std::vector<std::tuple<const char*, Layout>> cases;
+  for (const char* method : {"borello-fixed", "karnopp-fixed", "kikuuwe-fixed"})
+    for (bool integral : {false, true})
+      for (bool second_order : {false, true})
+        for (bool compressible : {false, true}) {
+          if (!second_order && (compressible || std::string(method) != "borello-fixed")) continue;
+          cases.emplace_back(method, Layout{integral, second_order, compressible});
+        }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(FixedStepMethods, EveryLayout, ::testing::ValuesIn(layouts_each_scheme_runs()),
+                         [](const auto& info) {
+                           std::string name = std::get<0>(info.param);
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           const Layout& layout = std::get<1>(info.param);
+                           return name + (std::get<0>(layout) ? "_integral" : "") +
+                                  (std::get<1>(layout) ? "_second_order" : "_first_order") +
+                                  (std::get<2>(layout) ? "_compressible" : "_incompressible");
+                         });
 
 }  // namespace
