@@ -137,6 +137,8 @@ class Actuator final : public FrictionSystem {
   template <class L>
   [[gnu::always_inline]] inline double unsaturated_current_on(const L& l, Instant at, const double* y, double velocity_m_per_s) const;
   template <class L>
+  [[gnu::always_inline]] inline double current_on(const L& l, Instant at, const double* y, double velocity_m_per_s) const;
+  template <class L>
   [[gnu::always_inline]] inline double load_pressure_on(const L& l, const double* y, double velocity_m_per_s) const;
   template <class L>
   [[gnu::always_inline]] inline double active_force_on(const L& l, Instant at, const double* y) const;
@@ -208,8 +210,13 @@ inline double Actuator::unsaturated_current_A(Instant at, const double* y, doubl
   return unsaturated_current_on(layout_, at, y, velocity_m_per_s);
 }
 
+template <class L>
+double Actuator::current_on(const L& l, Instant at, const double* y, double velocity_m_per_s) const {
+  return std::clamp(unsaturated_current_on(l, at, y, velocity_m_per_s), -p_.current_limit_A, p_.current_limit_A);
+}
+
 inline double Actuator::current_A(Instant at, const double* y, double velocity_m_per_s) const {
-  return std::clamp(unsaturated_current_A(at, y, velocity_m_per_s), -p_.current_limit_A, p_.current_limit_A);
+  return current_on(layout_, at, y, velocity_m_per_s);
 }
 
 inline double Actuator::flow_m3_per_s(double spool_m, double load_pressure_Pa) const {
@@ -254,10 +261,9 @@ void Actuator::signal_chain_rates_on(const L& l, Instant at, const double* y, do
   const double w = p_.servovalve_natural_frequency_rad_s;
   const double spool = y[l.spool_m];
   const double spool_velocity = y[l.spool_velocity_m_per_s];
-  const double current = std::clamp(unsaturated_current_on(l, at, y, v), -p_.current_limit_A, p_.current_limit_A);
   dydt[l.spool_m] = spool_velocity;
   dydt[l.spool_velocity_m_per_s] =
-      w * w * (p_.servovalve_gain_m_per_A * current - spool) - 2.0 * p_.servovalve_damping * w * spool_velocity;
+      w * w * (p_.servovalve_gain_m_per_A * current_on(l, at, y, v) - spool) - 2.0 * p_.servovalve_damping * w * spool_velocity;
   if (l.error_integral_m_s >= 0) dydt[l.error_integral_m_s] = command_on(l, at) - y[l.position_m];
   if (l.load_pressure_Pa >= 0)
     dydt[l.load_pressure_Pa] =

@@ -313,11 +313,11 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
 
     // The output grid from the integrator's interpolant, the step's points
     // asked in one call; a sample exactly at an event is its left limit.
-    auto inside = before_step_end;
-    if (fired >= 0)
+    auto inside = before_step_end, reached = through_step_end;
+    if (fired >= 0) {  // the step ends at the event: scanned again up to it
       for (inside = grid_left; inside != wanted.end() && *inside < t_reached;) ++inside;
-    auto reached = inside;
-    while (reached != wanted.end() && *reached == t_reached) ++reached;
+      for (reached = inside; reached != wanted.end() && *reached == t_reached;) ++reached;
+    }
     if (inside > grid_left) {
       const auto count = static_cast<std::size_t>(inside - grid_left);
       // Grown, never shrunk: resizing down and up again zero-filled the rows

@@ -108,9 +108,6 @@ std::string stability_warning(const FrictionSystem& system, double step_s);
 std::vector<long> corner_steps(const FrictionSystem& system, double step_s, double steps_needed);
 SolverError non_finite_state(const StateLayout& layout, std::size_t i, double t_s, double value,
                              bool beyond_stability_bound);
-}  // namespace fixed_step
-
-namespace fixed_step {
 
 // The loop; Size is the state's size where it is known at compile time (and
 // the scheme owns no state), else 0. With a constant size the state, the next
@@ -176,33 +173,55 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
     }
   };
   bool at_stop = false;
-  FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k = 0
+  FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k_step = 0
   double t = 0.0;
+  long k_step = 0;
+
+  // The input corners passed by step k.
+  auto pass_corners = [&] {
+    while (k_step >= next_jump_step) {
+      ++jumps_passed;
+      next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
+    }
+  };
+  // The mode at t = 0 is the initial condition, not an event. at_stop_before:
+  // the position sat on a stroke end at the step's start.
+  auto log_mode_change = [&](const FrictionDecision& decision, bool at_stop_before) {
+    if (k_step > 0 && decision.mode != previous_mode) {
+      const bool stopped_at_stroke_end = at_stop_before && decision.mode == FrictionMode::stuck;
+      observer.on_event({t, previous_mode, decision.mode, transition_cause(previous_mode, stopped_at_stroke_end)});
+      ++result.stats.events;
+    }
+    previous_mode = decision.mode;
+  };
+  // On to the next step: y_next becomes y.
+  auto take_step = [&](double t_next) {
+    if constexpr (Size == 0) {
+      std::swap(y, y_next);
+    } else {
+      #pragma GCC unroll 8
+      for (std::size_t i = 0; i < Size; ++i) y[i] = y_next[i];
+    }
+    t = t_next;
+    ++result.stats.steps;
+    ++k_step;
+  };
 
   // The steps come in two kinds. A quiet step changes no mode, reaches no
   // output time, ends finite and is not the last (an input corner it passes
-  // is only a counter): it is arithmetic only, and the inner loop takes such steps one after another
-  // with no call in between (a call would make the compiler keep the state in
-  // memory across the whole loop: every vector register is the callee's to
-  // overwrite). Any other step leaves the inner loop for the outer one, which
-  // logs its mode change, records its outputs or reports its failure.
-  const bool quiet_outputs = !every_step;
-  long k = 0;
+  // is only a counter): it is arithmetic only, and the inner loop takes such
+  // steps one after another with no call in between (a call would make the
+  // compiler keep the state in memory across the whole loop: every vector
+  // register is the callee's to overwrite). Any other step leaves the inner
+  // loop for the outer one, which logs its mode change, records its outputs
+  // or reports its failure.
   for (;;) {
-    if (k == step_count) {
+    if (k_step == step_count) {
       t = t_end;
-      while (k >= next_jump_step) {
-        ++jumps_passed;
-        next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
-      }
+      pass_corners();
       const FrictionDecision decision =
           scheme.decide(system, Instant{t, static_cast<int>(jumps_passed)}, y, at_stop, dydt, result.stats.rhs_evals);
-      if (k > 0 && decision.mode != previous_mode) {
-        // The mode at t = 0 is the initial condition, not an event.
-        const bool stopped_at_stroke_end = at_stop && decision.mode == FrictionMode::stuck;
-        observer.on_event({t, previous_mode, decision.mode, transition_cause(previous_mode, stopped_at_stroke_end)});
-        ++result.stats.events;
-      }
+      log_mode_change(decision, at_stop);
       if (every_step || next_output < wanted.size())
         observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
       result.final_state.resize(n);
@@ -217,13 +236,10 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
     bool was_at_stop = false, finite = true;
     double t_next = 0.0, hk = 0.0;
     for (;;) {
-      while (k >= next_jump_step) {
-        ++jumps_passed;
-        next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
-      }
+      pass_corners();
       const Instant at{t, static_cast<int>(jumps_passed)};
       decision = scheme.decide(system, at, y, at_stop, dydt, result.stats.rhs_evals);
-      t_next = k + 1 == step_count ? t_end : static_cast<double>(k + 1) * h;
+      t_next = k_step + 1 == step_count ? t_end : static_cast<double>(k_step + 1) * h;
       hk = t_next - t;
       // (An implicit scheme may revise the decision in its update.)
       scheme.advance(system, at, hk, y, dydt, decision, y_next, result.stats);
@@ -244,23 +260,14 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
       for (std::size_t i = 0; i < n; ++i) sum += y_next[i];
       finite = std::isfinite(sum);
 
-      const bool quiet = finite && (k == 0 || decision.mode == previous_mode) && quiet_outputs &&
-                         !(next_output_s < t_next) && k + 1 < step_count;
+      const bool quiet = finite && (k_step == 0 || decision.mode == previous_mode) && !every_step &&
+                         !(next_output_s < t_next) && k_step + 1 < step_count;
       if (!quiet) break;
       previous_mode = decision.mode;
-      #pragma GCC unroll 8
-      for (std::size_t i = 0; i < n; ++i) y[i] = y_next[i];
-      t = t_next;
-      ++result.stats.steps;
-      ++k;
+      take_step(t_next);
     }
 
-    if (k > 0 && decision.mode != previous_mode) {
-      const bool stopped_at_stroke_end = was_at_stop && decision.mode == FrictionMode::stuck;
-      observer.on_event({t, previous_mode, decision.mode, transition_cause(previous_mode, stopped_at_stroke_end)});
-      ++result.stats.events;
-    }
-    previous_mode = decision.mode;
+    log_mode_change(decision, was_at_stop);
     if (!finite)
       for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(y_next[i])) throw non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
@@ -277,15 +284,7 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
         observer.record({next_output_s, y_out.data(), n, v_out, decision.mode, decision.friction_N});
       }
     }
-    if constexpr (Size == 0) {
-      std::swap(y, y_next);
-    } else {
-      #pragma GCC unroll 8
-      for (std::size_t i = 0; i < Size; ++i) y[i] = y_next[i];
-    }
-    t = t_next;
-    ++result.stats.steps;
-    ++k;
+    take_step(t_next);
   }
 }
 
