@@ -54,7 +54,9 @@ class InputSignal {
   const std::vector<double>& corners_s() const { return corners_; }
   double value(double t_s, int piece) const {
     // Held pieces inline: every rates() call of the Figure 3 actuator asks twice.
-    return held() ? held_value(piece) : moving_value(t_s, piece);
+    if (kind_ == Kind::constant) return from_;
+    if (kind_ == Kind::step) return piece >= 1 ? to_ : from_;
+    return moving_value(t_s, piece);
   }
   // A held input (a constant, a step) is constant on each piece: held_value
   // is its value there, with no call (the fixed-step loop's registers rely on it).
