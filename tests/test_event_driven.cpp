@@ -65,10 +65,15 @@ TEST_P(SolversAgree, CvodeIdaAndArkodeGiveTheSameActuatorResponse) {
   // The events that matter physically (the break-away, reversals) agree in time.
   ASSERT_GE(cvode.trajectory.events.size(), 1u);
   EXPECT_LT(max_position_difference(a, cvode.trajectory, ida.trajectory), 1e-8);
-  // ARKODE's steps agree as closely (5e-13 m at t_end at 0.1 kg), but its dense
-  // output between them restarts from a linear interpolant after every restart
-  // (a kink, the command step): 2.1e-8 m at 0.1 kg, 0.5 ms steps, 1e-3 s grid.
-  EXPECT_LT(max_position_difference(a, cvode.trajectory, arkode.trajectory), 5e-8);
+  // ARKODE's steps agree as closely as IDA's: at t_end, a step's end, within
+  // 1.4e-12 m of a tight reference at 0.1 kg. Its dense output between steps
+  // does not: the Lagrange interpolant restarts from a line after every restart
+  // (a kink, the command step), and ARKODE's first steps after one grow fast.
+  // Its error on the grid is a lottery of where the samples fall in those
+  // steps: 6e-11 to 1.8e-7 m at 0.1 kg over twenty grids from 0.9 to 1.09 ms
+  // (docs/decisions.md, "ARKODE's dense output").
+  EXPECT_LT(std::abs(cvode.trajectory.positions().back() - arkode.trajectory.positions().back()), 2e-11);
+  EXPECT_LT(max_position_difference(a, cvode.trajectory, arkode.trajectory), 3e-7);
   for (const auto* other : {&ida, &arkode}) {
     ASSERT_GE(other->trajectory.events.size(), 1u);
     EXPECT_NEAR(cvode.trajectory.events[0].t_s, other->trajectory.events[0].t_s, 1e-8);

@@ -19,6 +19,9 @@ struct BareActuator {
   double static_friction_N, dynamic_friction_N, stroke_m, load_N, step_m, step_time_s, t_end_s;
   // Scales of the four states, for absolute tolerances (as the library's).
   double scales[4];
+  // Multiplied by, as the library's actuator does: a division on the step's
+  // chain of dependent operations costs four products' latency.
+  double inverse_pressure_flow_coefficient = 1.0 / pressure_flow_coefficient, inverse_mass_per_kg = 1.0 / mass_kg;
 
   explicit BareActuator(const ActuatorParameters& p)
       : amplifier_gain_A_per_m(p.amplifier_gain_A_per_m),
@@ -45,7 +48,7 @@ struct BareActuator {
     return amplifier_gain_A_per_m * (command_m - y[2]);
   }
   double active_force_N(const double* y) const {
-    const double pressure = (flow_gain_m2_per_s * y[0] - piston_area_m2 * y[3]) / pressure_flow_coefficient;
+    const double pressure = (flow_gain_m2_per_s * y[0] - piston_area_m2 * y[3]) * inverse_pressure_flow_coefficient;
     return piston_area_m2 * pressure - load_N - viscous_N_s_per_m * y[3];
   }
   // Rates with the friction force applied; active is active_force_N(y).
@@ -55,7 +58,7 @@ struct BareActuator {
     dydt[0] = y[1];
     dydt[1] = w * w * (servovalve_gain_m_per_A * current - y[0]) - 2.0 * damping * w * y[1];
     dydt[2] = y[3];
-    dydt[3] = (active - friction_N) / mass_kg;
+    dydt[3] = (active - friction_N) * inverse_mass_per_kg;
   }
 };
 

@@ -168,6 +168,11 @@ class Actuator final : public FrictionSystem {
   double gp_;   // pressure-flow coefficient GP
   double gl_;   // leakage coefficient GL
   double ceq_;  // A^2/GP + CJ
+  // The right-hand side multiplies by these rather than divide by GP, M, Ceq
+  // and V/(4B): a division sits on the step's chain of dependent operations
+  // (speed -> pressure -> force -> speed) and takes four times a product's
+  // latency (docs/performance.md, fifth round).
+  double inverse_gp_, inverse_mass_per_kg_, inverse_ceq_, oil_stiffness_Pa_per_m3_;
   bool incompressible_;
   void merge_corners();
   InputSignal command_, load_;
@@ -229,7 +234,7 @@ double Actuator::load_pressure_on(const L& l, const double* y, double velocity_m
   if (l.load_pressure_Pa >= 0) return y[l.load_pressure_Pa];
   const double spool = y[l.spool_m];
   if (L::held_inputs_linear_flow || p_.flow_law == FlowLaw::linear)
-    return (p_.flow_gain_m2_per_s * spool - p_.piston_area_m2 * velocity_m_per_s) / gp_;
+    return (p_.flow_gain_m2_per_s * spool - p_.piston_area_m2 * velocity_m_per_s) * inverse_gp_;
   return incompressible_orifice_pressure_Pa(spool, velocity_m_per_s);
 }
 
@@ -252,7 +257,7 @@ double Actuator::active_force_on(const L& l, Instant at, const double* y) const 
 inline double Actuator::active_force_N(Instant at, const double* y) const { return active_force_on(layout_, at, y); }
 
 inline double Actuator::blocked_force_N(double spool_m) const {
-  return p_.piston_area_m2 * p_.flow_gain_m2_per_s * spool_m / gp_;
+  return p_.piston_area_m2 * p_.flow_gain_m2_per_s * spool_m * inverse_gp_;
 }
 
 template <class L>
@@ -267,7 +272,7 @@ void Actuator::signal_chain_rates_on(const L& l, Instant at, const double* y, do
   if (l.error_integral_m_s >= 0) dydt[l.error_integral_m_s] = command_on(l, at) - y[l.position_m];
   if (l.load_pressure_Pa >= 0)
     dydt[l.load_pressure_Pa] =
-        4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3 * (flow_on(l, spool, pressure) - p_.piston_area_m2 * v);
+        oil_stiffness_Pa_per_m3_ * (flow_on(l, spool, pressure) - p_.piston_area_m2 * v);
 }
 
 inline void Actuator::signal_chain_rates(Instant at, const double* y, double v, double pressure, double* dydt) const {
@@ -291,7 +296,7 @@ void Actuator::signal_chain_jacobian(bool current_free, double dq_dspool, double
   if (l.error_integral_m_s >= 0) set(l.error_integral_m_s, l.position_m, -1.0);
   if (l.load_pressure_Pa >= 0) {
     const int pressure = l.load_pressure_Pa;
-    const double oil = 4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3;
+    const double oil = oil_stiffness_Pa_per_m3_;
     set(pressure, l.spool_m, oil * dq_dspool);
     set(pressure, pressure, oil * dq_dpressure);
     set(pressure, l.velocity_m_per_s, -oil * p_.piston_area_m2);
@@ -304,9 +309,9 @@ void Actuator::rates_on(const L& l, Instant at, const double* y, double friction
   double v;
   if (l.velocity_m_per_s >= 0) {
     v = y[l.velocity_m_per_s];
-    dydt[l.velocity_m_per_s] = (active - friction_N) / p_.jack_mass_kg;
+    dydt[l.velocity_m_per_s] = (active - friction_N) * inverse_mass_per_kg_;
   } else {
-    v = (active - friction_N) / ceq_;
+    v = (active - friction_N) * inverse_ceq_;
   }
   dydt[l.position_m] = v;
   signal_chain_rates_on(l, at, y, v, l.load_pressure_Pa >= 0 ? y[l.load_pressure_Pa] : 0.0, dydt);

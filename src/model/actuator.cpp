@@ -69,6 +69,10 @@ Actuator::Actuator(const ActuatorParameters& parameters, JackModel model)
   gp_ = pressure_flow_coefficient(p_);
   gl_ = leakage_coefficient(p_);
   ceq_ = equivalent_damping(p_);
+  inverse_gp_ = 1.0 / gp_;
+  inverse_mass_per_kg_ = 1.0 / p_.jack_mass_kg;  // inf for M = 0, which only the DAE form runs
+  inverse_ceq_ = 1.0 / ceq_;
+  oil_stiffness_Pa_per_m3_ = 4.0 * p_.bulk_modulus_Pa / p_.total_volume_m3;
 
   command_ = command_signal(p_);
   load_ = load_signal(p_);
@@ -203,7 +207,7 @@ bool Actuator::rates_jacobian(Instant at, const double* y, double* jacobian) con
 
 void Actuator::kink_values(Instant at, const double* y, double friction_N, double* out) const {
   const double v = model_ == JackModel::second_order ? y[layout_.velocity_m_per_s]
-                                                     : (active_force_N(at, y) - friction_N) / ceq_;
+                                                     : (active_force_N(at, y) - friction_N) * inverse_ceq_;
   const double u = unsaturated_current_A(at, y, v);
   out[0] = u - p_.current_limit_A;
   out[1] = u + p_.current_limit_A;
