@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include <Eigen/Dense>
@@ -93,8 +94,7 @@ class KikuuweScheme final : public FixedStepScheme {
     // matrix is the same bit for bit.
     const SmallLu& lu = factorisation_of<Size>(n);
     for (std::size_t i = 0; i < n; ++i) c_[i] = h * (c_[i] - a_[i]), a_[i] *= h;
-    lu.solve<Size>(a_.data());
-    lu.solve<Size>(c_.data());
+    lu.solve_pair<Size>(a_.data(), c_.data());
     const std::vector<double>& a = a_;
     const std::vector<double>& c = c_;
     stats.rhs_evals += 2;  // f(y, 0), f(y, 1)
@@ -130,15 +130,33 @@ class KikuuweScheme final : public FixedStepScheme {
   // The factors of iteration_, from the cache or factored into it.
   template <std::size_t Size>
   const SmallLu& factorisation_of(std::size_t n) {
-    // (A constant size where there is one: the comparison is then inline.)
-    const std::size_t bytes = (Size != 0 ? Size * Size : n * n) * sizeof(double);
-    for (Factored& f : factored_)
-      if (f.matrix.size() == n * n && std::memcmp(f.matrix.data(), iteration_.data(), bytes) == 0) return f.lu;
-    Factored& f = factored_[next_slot_];
+    // The last one used first: a run of steps shares one matrix.
+    for (std::size_t tried = 0; tried < factored_.size(); ++tried) {
+      const std::size_t slot = (last_used_ + tried) % factored_.size();
+      if (same_bits<Size>(factored_[slot].matrix, iteration_, n)) return factored_[last_used_ = slot].lu;
+    }
+    Factored& f = factored_[last_used_ = next_slot_];
     next_slot_ = (next_slot_ + 1) % factored_.size();
     f.matrix = iteration_;
     f.lu.factor<Size>(iteration_, n);
     return f.lu;
+  }
+
+  // Bit for bit, as memcmp would compare them (so -0.0 and 0.0 differ), but
+  // inline and without a branch per element.
+  template <std::size_t Size>
+  static bool same_bits(const std::vector<double>& cached, const std::vector<double>& matrix, std::size_t n) {
+    if (cached.size() != n * n) return false;
+    const std::size_t count = Size != 0 ? Size * Size : n * n;
+    std::uint64_t differ = 0;
+    FRICTIONLAB_UNROLL
+    for (std::size_t i = 0; i < count; ++i) {
+      std::uint64_t x, y;
+      std::memcpy(&x, &cached[i], sizeof x);
+      std::memcpy(&y, &matrix[i], sizeof y);
+      differ |= x ^ y;
+    }
+    return differ == 0;
   }
 
   bool at_stop_ = false;
@@ -151,7 +169,7 @@ class KikuuweScheme final : public FixedStepScheme {
     SmallLu lu;
   };
   std::array<Factored, 4> factored_;
-  std::size_t next_slot_ = 0;
+  std::size_t next_slot_ = 0, last_used_ = 0;
 };
 
 }  // namespace

@@ -38,10 +38,13 @@ class SmallLu {
     factor_in_place<Size>(lu_.data(), pivots_.data(), n_);
   }
 
-  // Solves in place: b := A^-1 b.
+  // Solves in place for two right-hand sides: b := A^-1 b, c := A^-1 c. Each
+  // column gets the operations of a single solve, in its order; interleaved,
+  // the two chains of dependent operations (the back substitution divides by
+  // every pivot in turn) overlap. kikuuwe-fixed solves for two every step.
   template <std::size_t Size = 0>
-  void solve(double* b) const {
-    solve_in_place<Size>(lu_.data(), pivots_.data(), n_, b);
+  void solve_pair(double* b, double* c) const {
+    solve_pair_in_place<Size>(lu_.data(), pivots_.data(), n_, b, c);
   }
 
  private:
@@ -73,21 +76,23 @@ class SmallLu {
   }
 
   template <std::size_t Size>
-  static void solve_in_place(const double* a, const std::size_t* pivots, std::size_t runtime_n, double* b) {
+  static void solve_pair_in_place(const double* a, const std::size_t* pivots, std::size_t runtime_n, double* __restrict b,
+                                  double* __restrict c) {
     const std::size_t n = Size != 0 ? Size : runtime_n;
     FRICTIONLAB_UNROLL
-    for (std::size_t k = 0; k < n; ++k) std::swap(b[k], b[pivots[k]]);
+    for (std::size_t k = 0; k < n; ++k) std::swap(b[k], b[pivots[k]]), std::swap(c[k], c[pivots[k]]);
     FRICTIONLAB_UNROLL
-    for (std::size_t k = 0; k < n; ++k) {  // L, unit diagonal
+    for (std::size_t k = 0; k < n; ++k) {
       FRICTIONLAB_UNROLL
-      for (std::size_t i = k + 1; i < n; ++i) b[i] -= b[k] * a[i + k * n];
+      for (std::size_t i = k + 1; i < n; ++i) b[i] -= b[k] * a[i + k * n], c[i] -= c[k] * a[i + k * n];
     }
     FRICTIONLAB_UNROLL
-    for (std::size_t r = 0; r < n; ++r) {  // U, from the last row up
+    for (std::size_t r = 0; r < n; ++r) {
       const std::size_t k = n - 1 - r;
       b[k] /= a[k + k * n];
+      c[k] /= a[k + k * n];
       FRICTIONLAB_UNROLL
-      for (std::size_t i = 0; i < k; ++i) b[i] -= b[k] * a[i + k * n];
+      for (std::size_t i = 0; i < k; ++i) b[i] -= b[k] * a[i + k * n], c[i] -= c[k] * a[i + k * n];
     }
   }
 
