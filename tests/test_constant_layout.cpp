@@ -1,8 +1,10 @@
 // The fixed-step loop runs the actuator on a layout known at compile time
-// where its right-hand side has no call (held inputs, linear flow law), and on
-// its own run-time layout elsewhere and on any other system. The two are the
-// same arithmetic in the same order: a run through either gives the same
-// trajectory, counters and events, bit for bit, on each of the six layouts the model has.
+// where its right-hand side has no call (held inputs, linear flow law), the
+// oscillator as its own type, and any other system (or the actuator elsewhere)
+// through FrictionSystem on its run-time layout. They are the same arithmetic
+// in the same order: a run through either gives the same trajectory, counters
+// and events, bit for bit, on each of the six layouts the actuator has and on
+// the oscillator.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "frictionlab/actuator.hpp"
+#include "frictionlab/oscillator.hpp"
 #include "frictionlab/strategy.hpp"
 #include "support.hpp"
 
@@ -17,11 +20,11 @@ using namespace frictionlab;
 
 namespace {
 
-// The actuator seen only through FrictionSystem: the loop cannot know it is
-// one, so it runs on the run-time layout and the virtual right-hand side.
+// A system seen only through FrictionSystem: the loop cannot know what it is,
+// so it runs on the run-time layout and the virtual right-hand side.
 class ThroughTheInterface final : public FrictionSystem {
  public:
-  explicit ThroughTheInterface(const Actuator& a) : a_(a) {}
+  explicit ThroughTheInterface(const FrictionSystem& a) : a_(a) {}
   std::string name() const override { return a_.name(); }
   std::size_t state_size() const override { return a_.state_size(); }
   std::vector<std::string> state_names() const override { return a_.state_names(); }
@@ -36,6 +39,7 @@ class ThroughTheInterface final : public FrictionSystem {
   double equivalent_damping_N_s_per_m() const override { return a_.equivalent_damping_N_s_per_m(); }
   CoulombFriction friction() const override { return a_.friction(); }
   double stroke_limit_m() const override { return a_.stroke_limit_m(); }
+  double surface_velocity_m_per_s() const override { return a_.surface_velocity_m_per_s(); }
   double active_force_N(Instant at, const double* y) const override { return a_.active_force_N(at, y); }
   void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
     a_.rates(at, y, friction_N, dydt);
@@ -43,8 +47,29 @@ class ThroughTheInterface final : public FrictionSystem {
   bool rates_jacobian(Instant at, const double* y, double* j) const override { return a_.rates_jacobian(at, y, j); }
 
  private:
-  const Actuator& a_;
+  const FrictionSystem& a_;
 };
+
+// The same run, bit for bit: trajectory, counters and events.
+void expect_identical_runs(const frictionlab::testing::Run& direct, const frictionlab::testing::Run& general) {
+  EXPECT_EQ(direct.result.final_state, general.result.final_state);
+  EXPECT_EQ(direct.result.stats.steps, general.result.stats.steps);
+  EXPECT_EQ(direct.result.stats.rhs_evals, general.result.stats.rhs_evals);
+  ASSERT_EQ(direct.trajectory.rows.size(), general.trajectory.rows.size());
+  for (std::size_t r = 0; r < direct.trajectory.rows.size(); ++r) {
+    const auto &a = direct.trajectory.rows[r], &b = general.trajectory.rows[r];
+    ASSERT_EQ(a.state.size(), b.state.size());
+    for (std::size_t i = 0; i < a.state.size(); ++i) ASSERT_EQ(a.state[i], b.state[i]) << "row " << r << " state " << i;
+    ASSERT_EQ(a.friction_N, b.friction_N) << "row " << r;
+    ASSERT_EQ(a.mode, b.mode) << "row " << r;
+  }
+  ASSERT_EQ(direct.trajectory.events.size(), general.trajectory.events.size());
+  EXPECT_GT(direct.trajectory.events.size(), 0u);
+  for (std::size_t k = 0; k < direct.trajectory.events.size(); ++k) {
+    EXPECT_EQ(direct.trajectory.events[k].t_s, general.trajectory.events[k].t_s);
+    EXPECT_EQ(direct.trajectory.events[k].cause, general.trajectory.events[k].cause);
+  }
+}
 
 using Layout = std::tuple<bool, bool, bool>;  // integral term, second-order jack, compressible oil
 
@@ -66,23 +91,7 @@ TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
   const auto strategy = make_strategy(method, settings);
   const auto direct = frictionlab::testing::run(*strategy, actuator, 1e-4);
   const auto general = frictionlab::testing::run(*strategy, ThroughTheInterface(actuator), 1e-4);
-  EXPECT_EQ(direct.result.final_state, general.result.final_state);
-  EXPECT_EQ(direct.result.stats.steps, general.result.stats.steps);
-  EXPECT_EQ(direct.result.stats.rhs_evals, general.result.stats.rhs_evals);
-  ASSERT_EQ(direct.trajectory.rows.size(), general.trajectory.rows.size());
-  for (std::size_t r = 0; r < direct.trajectory.rows.size(); ++r) {
-    const auto &a = direct.trajectory.rows[r], &b = general.trajectory.rows[r];
-    ASSERT_EQ(a.state.size(), b.state.size());
-    for (std::size_t i = 0; i < a.state.size(); ++i) ASSERT_EQ(a.state[i], b.state[i]) << "row " << r << " state " << i;
-    ASSERT_EQ(a.friction_N, b.friction_N) << "row " << r;
-    ASSERT_EQ(a.mode, b.mode) << "row " << r;
-  }
-  ASSERT_EQ(direct.trajectory.events.size(), general.trajectory.events.size());
-  EXPECT_GT(direct.trajectory.events.size(), 0u);
-  for (std::size_t k = 0; k < direct.trajectory.events.size(); ++k) {
-    EXPECT_EQ(direct.trajectory.events[k].t_s, general.trajectory.events[k].t_s);
-    EXPECT_EQ(direct.trajectory.events[k].cause, general.trajectory.events[k].cause);
-  }
+  expect_identical_runs(direct, general);
 }
 
 // Every layout each scheme runs: the six the model has for borello-fixed (a
@@ -109,6 +118,30 @@ INSTANTIATE_TEST_SUITE_P(FixedStepMethods, EveryLayout, ::testing::ValuesIn(layo
                            return name + (std::get<0>(layout) ? "_integral" : "") +
                                   (std::get<1>(layout) ? "_second_order" : "_first_order") +
                                   (std::get<2>(layout) ? "_compressible" : "_incompressible");
+                         });
+
+class OnTheOscillator : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OnTheOscillator, ItsOwnTypeRunsTheSameArithmeticAsTheInterface) {
+  OscillatorParameters p;
+  p.belt_velocity_m_per_s = 0.1;  // stick-slip: every branch of every scheme
+  p.t_end_s = 0.3;
+  const Oscillator oscillator(p);
+  StrategySettings settings;
+  settings.step_s = 1e-5;
+  const auto strategy = make_strategy(GetParam(), settings);
+  const auto direct = frictionlab::testing::run(*strategy, oscillator, 1e-3);
+  const auto general = frictionlab::testing::run(*strategy, ThroughTheInterface(oscillator), 1e-3);
+  expect_identical_runs(direct, general);
+}
+
+INSTANTIATE_TEST_SUITE_P(FixedStepMethods, OnTheOscillator,
+                         ::testing::Values("borello-fixed", "karnopp-fixed", "kikuuwe-fixed"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
                          });
 
 }  // namespace

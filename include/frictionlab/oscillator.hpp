@@ -8,8 +8,12 @@
 
 namespace frictionlab {
 
-class Oscillator : public FrictionSystem {
+// Final, with its right-hand side inline: the fixed-step loop runs it as its
+// own type, with the state in registers, as it runs the actuator on a
+// constant layout (docs/performance.md, fifth round).
+class Oscillator final : public FrictionSystem {
  public:
+  static constexpr std::size_t constant_state_size = 2;
   explicit Oscillator(const OscillatorParameters& parameters);
   const OscillatorParameters& parameters() const { return p_; }
 
@@ -28,8 +32,13 @@ class Oscillator : public FrictionSystem {
   CoulombFriction friction() const override { return {p_.static_friction_N, p_.dynamic_friction_N}; }
   double surface_velocity_m_per_s() const override { return p_.belt_velocity_m_per_s; }
 
-  double active_force_N(Instant at, const double* y) const override;
-  void rates(Instant at, const double* y, double friction_N, double* dydt) const override;
+  double active_force_N(Instant, const double* y) const override {
+    return -p_.stiffness_N_per_m * y[0] - p_.damping_N_s_per_m * y[1];
+  }
+  void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
+    dydt[0] = y[1];
+    dydt[1] = (active_force_N(at, y) - friction_N) / p_.mass_kg;
+  }
 
  private:
   OscillatorParameters p_;

@@ -22,13 +22,4 @@ void Oscillator::initial_state(double* y) const {
   y[1] = p_.initial_velocity_m_per_s;
 }
 
-double Oscillator::active_force_N(Instant, const double* y) const {
-  return -p_.stiffness_N_per_m * y[0] - p_.damping_N_s_per_m * y[1];
-}
-
-void Oscillator::rates(Instant at, const double* y, double friction_N, double* dydt) const {
-  dydt[0] = y[1];
-  dydt[1] = (active_force_N(at, y) - friction_N) / p_.mass_kg;
-}
-
 }  // namespace frictionlab

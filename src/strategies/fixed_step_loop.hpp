@@ -25,6 +25,7 @@
 
 #include "actuator_on_layout.hpp"
 #include "frictionlab/actuator.hpp"
+#include "frictionlab/oscillator.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/strategy.hpp"
 
@@ -305,7 +306,8 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
 }
 
 // A fixed-step method: a fresh scheme per run on the shared loop, run on the
-// actuator's own type where the system is one.
+// actuator on its layout and the oscillator as its own type where the system
+// is one of them.
 template <class Scheme>
 class FixedStepStrategy : public Strategy {
  public:
@@ -326,6 +328,8 @@ class FixedStepStrategy : public Strategy {
         return run_fixed_step(on_layout, scheme, step_s_, observer, max_work_steps_);
       });
     }
+    if (const auto* oscillator = dynamic_cast<const Oscillator*>(&system))
+      return run_fixed_step(*oscillator, scheme, step_s_, observer, max_work_steps_);
     return run_fixed_step(system, scheme, step_s_, observer, max_work_steps_);
   }
 
