@@ -296,10 +296,11 @@ TEST(Cli, ASignalRemovesTheTemporariesOfAnInterruptedRun) {
   const std::string dir = temp("signal_dir");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  // A sweep of a few seconds (5e7 fixed steps, three times), stopped after one.
+  // A sweep of several seconds (5e8 fixed steps, three times), stopped after one.
   const std::string command = "(" + std::string(FRICTIONLAB_CLI) +
                               " sweep --systems oscillator --methods borello-fixed --steps 1e-8 --masses 1"
-                              " --bulk-moduli inf --repeats 3 --jobs 1 --out " + dir + "/s.csv 2>/dev/null & pid=$!;"
+                              " --set t_end_s=5 --bulk-moduli inf --repeats 3 --jobs 1 --out " + dir +
+                              "/s.csv 2>/dev/null & pid=$!;"
                               " sleep 1; kill -TERM $pid; wait $pid; echo $?)";
   EXPECT_EQ(echoed_status(command), "143\n") << "terminated by SIGTERM";
   // Only the journal of finished rows stays, for --resume; no temporary.

@@ -83,7 +83,7 @@ class FixedStepScheme {
 
  protected:
   // Over the full state: a constant size where the system has one (a scheme
-  // that owns states never runs on such a system: run_fixed_step).
+  // that owns states never runs on such a type: run_fixed_step).
   template <class System>
   void forward_euler(const System& /*system*/, double h, const double* y, const double* dydt, double* y_next) const {
     constexpr std::size_t constant = ConstantStateSize<System>::value;
@@ -297,8 +297,14 @@ RunResult run_fixed_step(const System& system, Scheme& scheme, double step_s, Ob
                          double max_work_steps = 1e15) {
   constexpr std::size_t size = ConstantStateSize<System>::value;
   if constexpr (size != 0) {
-    if (!scheme.owned_state_names().empty())
-      throw std::logic_error("a scheme that owns states runs on the system's own layout, not a constant one");
+    // States a scheme owns extend the system's: a system that is one runs them
+    // through its interface, on its run-time layout; a constant view of one cannot.
+    if (!scheme.owned_state_names().empty()) {
+      if constexpr (std::is_base_of_v<FrictionSystem, System>)
+        return fixed_step::run_loop<0>(static_cast<const FrictionSystem&>(system), scheme, step_s, observer,
+                                       max_work_steps);
+      else throw std::logic_error("a scheme that owns states runs on the system's own layout, not a constant one");
+    }
     return fixed_step::run_loop<size>(system, scheme, step_s, observer, max_work_steps);
   } else {
     return fixed_step::run_loop<0>(system, scheme, step_s, observer, max_work_steps);
