@@ -8,6 +8,7 @@
 #include <random>
 
 #include "frictionlab/actuator.hpp"
+#include "frictionlab/oscillator.hpp"
 #include "jacobian_cases.hpp"
 #include "frictionlab/linearisation.hpp"
 
@@ -96,4 +97,21 @@ TEST(RatesJacobian, IsRefusedAtTheCurrentLimitAndForTheFirstOrderJack) {
   std::vector<double> z(first.state_size(), 0.0);
   std::vector<double> first_jacobian(z.size() * z.size());
   EXPECT_FALSE(first.rates_jacobian({0.1, 1}, z.data(), first_jacobian.data()));
+}
+
+TEST(RatesJacobian, TheOscillatorsIsItsSpringAndDamperOverTheMass) {
+  OscillatorParameters p;
+  p.mass_kg = 0.3;
+  p.damping_N_s_per_m = 7.0;
+  const Oscillator block(p);
+  const std::vector<double> y = {0.01, -0.2};
+  Eigen::Matrix2d exact;
+  ASSERT_TRUE(block.rates_jacobian({0.1, 0}, y.data(), exact.data()));
+  EXPECT_EQ(exact(0, 0), 0.0);
+  EXPECT_EQ(exact(0, 1), 1.0);
+  EXPECT_DOUBLE_EQ(exact(1, 0), -p.stiffness_N_per_m / p.mass_kg);
+  EXPECT_DOUBLE_EQ(exact(1, 1), -p.damping_N_s_per_m / p.mass_kg);
+  const Eigen::MatrixXd differences = slip_jacobian_by_differences(block, {0.1, 0}, y.data());
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(exact(i, j), differences(i, j), 1e-6 * std::abs(exact(1, 0)));
 }

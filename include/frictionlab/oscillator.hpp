@@ -37,11 +37,23 @@ class Oscillator final : public FrictionSystem {
   }
   void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
     dydt[0] = y[1];
-    dydt[1] = (active_force_N(at, y) - friction_N) / p_.mass_kg;
+    dydt[1] = (active_force_N(at, y) - friction_N) * inverse_mass_per_kg_;
+  }
+  // Linear: x' = v, v' = -(k x + c v + FF) / m. (kikuuwe-fixed linearises
+  // every step; by differences that was four more right-hand sides a step.)
+  bool rates_jacobian(Instant, const double*, double* jacobian_column_major) const override {
+    jacobian_column_major[0] = 0.0;
+    jacobian_column_major[1] = -p_.stiffness_N_per_m / p_.mass_kg;
+    jacobian_column_major[2] = 1.0;
+    jacobian_column_major[3] = -p_.damping_N_s_per_m / p_.mass_kg;
+    return true;
   }
 
  private:
   OscillatorParameters p_;
+  // Multiplied by, not divided by: the division sat on the step's chain of
+  // dependent operations (as the actuator's, actuator.hpp).
+  double inverse_mass_per_kg_;
 };
 
 }  // namespace frictionlab

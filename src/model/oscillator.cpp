@@ -5,7 +5,10 @@
 
 namespace frictionlab {
 
-Oscillator::Oscillator(const OscillatorParameters& parameters) : p_(parameters) { validate(p_); }
+Oscillator::Oscillator(const OscillatorParameters& parameters) : p_(parameters) {
+  validate(p_);
+  inverse_mass_per_kg_ = 1.0 / p_.mass_kg;
+}
 
 std::vector<double> Oscillator::state_scales() const {
   const double omega = std::sqrt(p_.stiffness_N_per_m / p_.mass_kg);
