@@ -1,6 +1,7 @@
 // Coulomb friction (the paper's eq. 1): its modes and the force in each.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 namespace frictionlab {
@@ -19,6 +20,10 @@ struct CoulombFriction {
   double slip_force(FrictionMode mode) const {
     return mode == FrictionMode::slip_forward ? dynamic_N : -dynamic_N;
   }
+  // FDJ sgn(slip) for a slip that is not zero, bit for bit. Copying the sign
+  // is two bitwise operations; sgn's integer converted and multiplied sat on
+  // the fixed-step loop's chain of dependent operations (docs/performance.md).
+  double sliding_force(double nonzero_slip) const { return std::copysign(dynamic_N, nonzero_slip); }
   // A stuck contact holds any active force up to FSJ, and breaks away beyond.
   bool holds(double active_force_N) const {
     return active_force_N <= static_N && active_force_N >= -static_N;

@@ -25,7 +25,7 @@ class BorelloScheme final : public FixedStepScheme {
       const double v = y[system.velocity_index()];
       const double slip = v - system.surface_velocity_m_per_s();
       if (slip != 0.0) {
-        decision = {coulomb.dynamic_N * sgn(slip), v, slip_mode_for(slip)};
+        decision = {coulomb.sliding_force(slip), v, slip_mode_for(slip)};
       } else {
         const double active = system.active_force_N(at, y);
         const bool holds = holds_at_rest(active);
@@ -36,7 +36,7 @@ class BorelloScheme final : public FixedStepScheme {
       ++rhs_evals;
     } else if (velocity_memory_ != 0.0) {
       // The memory block: the friction sign comes from last step's speed.
-      decision.friction_N = coulomb.dynamic_N * sgn(velocity_memory_);
+      decision.friction_N = coulomb.sliding_force(velocity_memory_);
       system.rates(at, y, decision.friction_N, dydt);
       ++rhs_evals;
       decision.velocity_m_per_s = dydt[system.position_index()];

@@ -26,7 +26,8 @@ class KarnoppScheme final : public FixedStepScheme {
     const double slip = v - system.surface_velocity_m_per_s();
     FrictionDecision decision{};
     if (std::abs(slip) >= band_) {
-      decision = {coulomb.dynamic_N * sgn(slip), v, slip_mode_for(slip)};
+      // (slip is zero here only with a zero band: no force then, as FDJ sgn(0).)
+      decision = {slip != 0.0 ? coulomb.sliding_force(slip) : 0.0, v, slip_mode_for(slip)};
     } else {
       const double active = system.active_force_N(at, y);
       const bool holds = coulomb.holds(active) || pinned_at_stop(at_stop, active, y[system.position_index()]);

@@ -48,7 +48,7 @@ class KikuuweScheme final : public FixedStepScheme {
     const double v = y[system.velocity_index()];
     const double slip = v - system.surface_velocity_m_per_s();
     at_stop_ = at_stop;
-    if (slip != 0.0) return {coulomb.dynamic_N * sgn(slip), v, slip_mode_for(slip)};
+    if (slip != 0.0) return {coulomb.sliding_force(slip), v, slip_mode_for(slip)};
     const double active = system.active_force_N(at, y);
     const bool holds = coulomb.holds(active) || pinned_at_stop(at_stop, active, y[system.position_index()]);
     return {std::clamp(active, -coulomb.static_N, coulomb.static_N), v,
