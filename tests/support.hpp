@@ -130,4 +130,40 @@ inline std::vector<TurningPoint> oscillator_turning_points(const OscillatorParam
   return points;
 }
 
+// A system seen only through FrictionSystem: a strategy cannot know what it
+// is, so a fixed-step loop runs it on the run-time layout and the virtual
+// right-hand side. Without its Jacobian (give_jacobian = false), whoever
+// needs one takes differences.
+class ThroughTheInterface final : public FrictionSystem {
+ public:
+  explicit ThroughTheInterface(const FrictionSystem& a, bool give_jacobian = true)
+      : a_(a), give_jacobian_(give_jacobian) {}
+  std::string name() const override { return a_.name(); }
+  std::size_t state_size() const override { return a_.state_size(); }
+  std::vector<std::string> state_names() const override { return a_.state_names(); }
+  std::vector<double> state_scales() const override { return a_.state_scales(); }
+  void initial_state(double* y) const override { a_.initial_state(y); }
+  double t_end_s() const override { return a_.t_end_s(); }
+  std::vector<double> input_discontinuities_s() const override { return a_.input_discontinuities_s(); }
+  bool has_inertia() const override { return a_.has_inertia(); }
+  std::size_t position_index() const override { return a_.position_index(); }
+  std::size_t velocity_index() const override { return a_.velocity_index(); }
+  double mass_kg() const override { return a_.mass_kg(); }
+  double equivalent_damping_N_s_per_m() const override { return a_.equivalent_damping_N_s_per_m(); }
+  CoulombFriction friction() const override { return a_.friction(); }
+  double stroke_limit_m() const override { return a_.stroke_limit_m(); }
+  double surface_velocity_m_per_s() const override { return a_.surface_velocity_m_per_s(); }
+  double active_force_N(Instant at, const double* y) const override { return a_.active_force_N(at, y); }
+  void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
+    a_.rates(at, y, friction_N, dydt);
+  }
+  bool rates_jacobian(Instant at, const double* y, double* j) const override {
+    return give_jacobian_ && a_.rates_jacobian(at, y, j);
+  }
+
+ private:
+  const FrictionSystem& a_;
+  bool give_jacobian_;
+};
+
 }  // namespace frictionlab::testing

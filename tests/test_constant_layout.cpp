@@ -20,36 +20,6 @@ using namespace frictionlab;
 
 namespace {
 
-// A system seen only through FrictionSystem: the loop cannot know what it is,
-// so it runs on the run-time layout and the virtual right-hand side.
-class ThroughTheInterface final : public FrictionSystem {
- public:
-  explicit ThroughTheInterface(const FrictionSystem& a) : a_(a) {}
-  std::string name() const override { return a_.name(); }
-  std::size_t state_size() const override { return a_.state_size(); }
-  std::vector<std::string> state_names() const override { return a_.state_names(); }
-  std::vector<double> state_scales() const override { return a_.state_scales(); }
-  void initial_state(double* y) const override { a_.initial_state(y); }
-  double t_end_s() const override { return a_.t_end_s(); }
-  std::vector<double> input_discontinuities_s() const override { return a_.input_discontinuities_s(); }
-  bool has_inertia() const override { return a_.has_inertia(); }
-  std::size_t position_index() const override { return a_.position_index(); }
-  std::size_t velocity_index() const override { return a_.velocity_index(); }
-  double mass_kg() const override { return a_.mass_kg(); }
-  double equivalent_damping_N_s_per_m() const override { return a_.equivalent_damping_N_s_per_m(); }
-  CoulombFriction friction() const override { return a_.friction(); }
-  double stroke_limit_m() const override { return a_.stroke_limit_m(); }
-  double surface_velocity_m_per_s() const override { return a_.surface_velocity_m_per_s(); }
-  double active_force_N(Instant at, const double* y) const override { return a_.active_force_N(at, y); }
-  void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
-    a_.rates(at, y, friction_N, dydt);
-  }
-  bool rates_jacobian(Instant at, const double* y, double* j) const override { return a_.rates_jacobian(at, y, j); }
-
- private:
-  const FrictionSystem& a_;
-};
-
 // The same run, bit for bit: trajectory, counters and events.
 void expect_identical_runs(const frictionlab::testing::Run& direct, const frictionlab::testing::Run& general) {
   EXPECT_EQ(direct.result.final_state, general.result.final_state);
@@ -90,7 +60,7 @@ TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
   settings.step_s = compressible ? 1e-7 : 1e-6;
   const auto strategy = make_strategy(method, settings);
   const auto direct = frictionlab::testing::run(*strategy, actuator, 1e-4);
-  const auto general = frictionlab::testing::run(*strategy, ThroughTheInterface(actuator), 1e-4);
+  const auto general = frictionlab::testing::run(*strategy, frictionlab::testing::ThroughTheInterface(actuator), 1e-4);
   expect_identical_runs(direct, general);
 }
 
@@ -131,7 +101,7 @@ TEST_P(OnTheOscillator, ItsOwnTypeRunsTheSameArithmeticAsTheInterface) {
   settings.step_s = 1e-5;
   const auto strategy = make_strategy(GetParam(), settings);
   const auto direct = frictionlab::testing::run(*strategy, oscillator, 1e-3);
-  const auto general = frictionlab::testing::run(*strategy, ThroughTheInterface(oscillator), 1e-3);
+  const auto general = frictionlab::testing::run(*strategy, frictionlab::testing::ThroughTheInterface(oscillator), 1e-3);
   expect_identical_runs(direct, general);
 }
 

@@ -71,35 +71,6 @@ TEST(KikuuweFixed, RefusesTheFirstOrderModelNamingTheMethodsThatRunIt) {
   }
 }
 
-namespace {
-
-// The oscillator, but without its exact Jacobian.
-class WithoutItsJacobian final : public FrictionSystem {
- public:
-  explicit WithoutItsJacobian(const Oscillator& o) : o_(o) {}
-  std::string name() const override { return o_.name(); }
-  std::size_t state_size() const override { return o_.state_size(); }
-  std::vector<std::string> state_names() const override { return o_.state_names(); }
-  std::vector<double> state_scales() const override { return o_.state_scales(); }
-  void initial_state(double* y) const override { o_.initial_state(y); }
-  double t_end_s() const override { return o_.t_end_s(); }
-  bool has_inertia() const override { return true; }
-  std::size_t position_index() const override { return o_.position_index(); }
-  std::size_t velocity_index() const override { return o_.velocity_index(); }
-  double mass_kg() const override { return o_.mass_kg(); }
-  double equivalent_damping_N_s_per_m() const override { return o_.equivalent_damping_N_s_per_m(); }
-  CoulombFriction friction() const override { return o_.friction(); }
-  double active_force_N(Instant at, const double* y) const override { return o_.active_force_N(at, y); }
-  void rates(Instant at, const double* y, double friction_N, double* dydt) const override {
-    o_.rates(at, y, friction_N, dydt);
-  }
-
- private:
-  const Oscillator& o_;
-};
-
-}  // namespace
-
 TEST(KikuuweFixed, CountsItsJacobianAndTheRightHandSidesOfTheDifferencesWhereItNeedsThem) {
   // The actuator gives its exact Jacobian: two right-hand sides (f(y, 0) and
   // f(y, 1)) and one Jacobian a step.
@@ -113,7 +84,7 @@ TEST(KikuuweFixed, CountsItsJacobianAndTheRightHandSidesOfTheDifferencesWhereItN
   EXPECT_EQ(exact.rhs_evals_jacobian, 0);
   // A system that has none: central differences, 2n more a step, counted as the Jacobian's.
   const Oscillator oscillator{OscillatorParameters{}};
-  const SolverStats differences = run(*kikuuwe(1e-4), WithoutItsJacobian(oscillator), 1e-3).result.stats;
+  const SolverStats differences = run(*kikuuwe(1e-4), frictionlab::testing::ThroughTheInterface(oscillator, /*give_jacobian=*/false), 1e-3).result.stats;
   const long n = static_cast<long>(oscillator.state_size());
   EXPECT_EQ(differences.jacobian_evals, differences.steps);
   EXPECT_EQ(differences.rhs_evals_jacobian, 2 * n * differences.steps);
