@@ -4,7 +4,10 @@
 // breakaway velocity, LuGre's bristle yields in proportion to 1/sigma0.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
@@ -98,6 +101,39 @@ TEST(SmoothFriction, TheHeavyJackBreaksAwayReversesAndSettlesNearTheEventDrivenA
     EXPECT_TRUE(reversed) << strategy->name();
     EXPECT_TRUE(r.trajectory.events.empty()) << strategy->name() << ": a smooth law has no friction events";
     EXPECT_LT(max_position_difference(a, r.trajectory, exact.trajectory), 1e-4) << strategy->name();
+  }
+}
+
+TEST(SmoothFriction, AJackCommandedPastItsStrokeStopsThereAndLeavesWhenTheNetForceTurns) {
+  // A 0.4 m sine at 0.5 Hz against the 0.25 m stroke: the jack runs into the
+  // upper stop, is held while the command pulls it on, leaves when the force
+  // turns, and hits the lower stop. The Coulomb jack leaves later, when |FA|
+  // exceeds FSJ; a smooth law holds no static force: sub-millisecond apart.
+  ActuatorParameters p;
+  p.command_shape = CommandShape::sine;
+  p.command_amplitude_m = 0.4;
+  p.command_frequency_Hz = 0.5;
+  p.t_end_s = 2.0;
+  const Actuator a(p, JackModel::second_order);
+  const auto coulomb = run(*event_cvode(tolerances(1e-10)), a, 1e-3);
+  std::vector<double> coulomb_stop_times;
+  for (const auto& e : coulomb.trajectory.events)
+    if (e.cause == "end_stop") coulomb_stop_times.push_back(e.t_s);
+  ASSERT_EQ(coulomb_stop_times.size(), 2u);
+  for (const auto& strategy : {regularized(1e-3), lugre(1e8)}) {
+    const auto r = run(*strategy, a, 1e-3);
+    double furthest = 0.0;
+    for (const auto& row : r.trajectory.rows) furthest = std::max(furthest, std::abs(row.state[a.position_index()]));
+    EXPECT_EQ(furthest, p.stroke_limit_m) << strategy->name() << ": at the stop, never through it";
+    std::vector<std::string> causes;
+    for (const auto& e : r.trajectory.events) causes.push_back(e.cause);
+    const std::vector<std::string> expected = {"end_stop", "breakaway", "end_stop", "breakaway"};
+    ASSERT_EQ(causes, expected) << strategy->name();
+    EXPECT_NEAR(r.trajectory.events[0].t_s, coulomb_stop_times[0], 1e-4) << strategy->name();
+    EXPECT_NEAR(r.trajectory.events[2].t_s, coulomb_stop_times[1], 1e-4) << strategy->name();
+    EXPECT_EQ(r.trajectory.events[0].to, FrictionMode::stuck);
+    EXPECT_EQ(r.trajectory.events[1].to, FrictionMode::slip_backward);
+    EXPECT_LT(max_position_difference(a, r.trajectory, coulomb.trajectory), 1e-4) << strategy->name();
   }
 }
 

@@ -1,5 +1,7 @@
 #include "smooth_friction.hpp"
 
+#include <cmath>
+
 #include "frictionlab/parameters.hpp"
 
 namespace frictionlab {
@@ -9,34 +11,87 @@ SmoothFrictionProblem::SmoothFrictionProblem(const FrictionSystem& system, const
       law_(law),
       n_(system.state_size()),
       m_(law.state_names().size()),
+      ix_(system.position_index()),
       iv_(system.velocity_index()),
-      directions_(system.kink_count(), 0),
-      dz_scratch_(m_) {}
+      has_stops_(std::isfinite(system.stroke_limit_m())),
+      kinks_(system.kink_count()),
+      dz_scratch_(m_) {
+  enter(0);
+}
+
+void SmoothFrictionProblem::enter(int stop_side) {
+  stop_side_ = stop_side;
+  directions_.clear();
+  if (stop_side_ != 0) {
+    directions_.push_back(-1);  // the push into the stop turns
+  } else if (has_stops_) {
+    directions_.push_back(1);   // x rises through +stroke
+    directions_.push_back(-1);  // x falls through -stroke
+  }
+  directions_.insert(directions_.end(), kinks_, 0);
+}
 
 double SmoothFrictionProblem::friction(const double* y, double* dz_dt) const {
   return law_.force(y[iv_] - system_.surface_velocity_m_per_s(), y + n_, dz_dt);
 }
 
+double SmoothFrictionProblem::net_force(double t, const double* y) const {
+  return system_.active_force_N({t, segment_}, y) - friction(y, dz_scratch_.data());
+}
+
 void SmoothFrictionProblem::rhs(double t, const double* y, double* dydt) {
-  system_.rates({t, segment_}, y, friction(y, dydt + n_), dydt);
+  const double law_force = friction(y, dydt + n_);
+  // Held at a stop, the stop takes whatever the friction does not: no acceleration.
+  const double resisting = stop_side_ != 0 ? system_.active_force_N({t, segment_}, y) : law_force;
+  system_.rates({t, segment_}, y, resisting, dydt);
 }
 
 void SmoothFrictionProblem::roots(double t, const double* y, double* g) {
-  if (!directions_.empty()) system_.kink_values({t, segment_}, y, friction(y, dz_scratch_.data()), g);
+  std::size_t k = 0;
+  if (stop_side_ != 0) {
+    g[k++] = stop_side_ * net_force(t, y);
+  } else if (has_stops_) {
+    g[k++] = y[ix_] - system_.stroke_limit_m();
+    g[k++] = y[ix_] + system_.stroke_limit_m();
+  }
+  if (kinks_ > 0) {
+    const double resisting =
+        stop_side_ != 0 ? system_.active_force_N({t, segment_}, y) : friction(y, dz_scratch_.data());
+    system_.kink_values({t, segment_}, y, resisting, g + k);
+  }
 }
 
-void SmoothFrictionProblem::start(double, double* y) {
+void SmoothFrictionProblem::start(double t, double* y) {
   system_.initial_state(y);
   law_.initial_state(y + n_);
+  const int side = has_stops_ && std::abs(y[ix_]) >= system_.stroke_limit_m() ? static_cast<int>(sgn(y[ix_])) : 0;
+  enter(side != 0 && y[iv_] == 0.0 && side * net_force(t, y) > 0.0 ? side : 0);
 }
 
-// A kink only ends the smooth segment; nothing is reset.
-HybridProblem::Jump SmoothFrictionProblem::fire(std::size_t, double t, double*) {
-  return {false, false, {t, FrictionMode::stuck, FrictionMode::stuck, "kink"}};
+HybridProblem::Jump SmoothFrictionProblem::fire(std::size_t guard, double t, double* y) {
+  const std::size_t stop_guards = directions_.size() - kinks_;
+  if (guard >= stop_guards) return {false, false, {t, FrictionMode::stuck, FrictionMode::stuck, "kink"}};
+  const FrictionMode before = view(t, y).mode;
+  if (stop_side_ != 0) {  // the net force turned away from the stop
+    const int side = stop_side_;
+    enter(0);
+    return {true, true, {t, before, slip_mode_for(-side), "breakaway"}};
+  }
+  const int side = guard == 0 ? 1 : -1;
+  y[ix_] = side * system_.stroke_limit_m();
+  y[iv_] = 0.0;  // the stops are fixed to the jack's body
+  system_.make_consistent({t, segment_}, y);
+  // Held if the net force pushes it into the stop; else it turns there at once
+  // (a guard starting on its firing side would never fire).
+  const bool held = side * net_force(t, y) > 0.0;
+  enter(held ? side : 0);
+  return {true, true, {t, before, held ? FrictionMode::stuck : slip_mode_for(-side), "end_stop"}};
 }
 
-// There is no stuck mode: the mode reported is the sign of the slip speed.
-HybridProblem::View SmoothFrictionProblem::view(double, const double* y) const {
+// There is no stuck mode but at a stop: elsewhere the mode reported is the
+// sign of the slip speed.
+HybridProblem::View SmoothFrictionProblem::view(double t, const double* y) const {
+  if (stop_side_ != 0) return {0.0, FrictionMode::stuck, system_.active_force_N({t, segment_}, y)};
   const double slip = y[iv_] - system_.surface_velocity_m_per_s();
   const FrictionMode mode = slip > 0 ? FrictionMode::slip_forward
                             : slip < 0 ? FrictionMode::slip_backward

@@ -1,9 +1,15 @@
 // Friction as a smooth law of the slip speed, and of states the law owns (a
 // LuGre bristle): no friction modes and no friction events, so the event loop
-// stops only at the system's kinks (the current saturation). The client of the
-// event loop that regularized-cvode and lugre-cvode share. It needs the speed
-// as a state (second-order model): on the first-order jack the law would make
-// the speed implicit.
+// stops only at the system's kinks (the current saturation) and at its stroke
+// ends. The client of the event loop that regularized-cvode and lugre-cvode
+// share. It needs the speed as a state (second-order model): on the first-order
+// jack the law would make the speed implicit.
+//
+// The stroke ends are the model's, as every other method has them: reaching
+// one, the jack stops there (x = +-stroke, v = 0) and stays while the net force
+// (active force less the law's force at rest) pushes it into the stop; it
+// leaves when that force turns. Without them a run could carry the jack
+// through its stops (a loose tolerance took it to 191 m).
 #pragma once
 
 #include <functional>
@@ -38,21 +44,29 @@ class SmoothFrictionProblem : public HybridProblem {
   void set_input_segment(int segment) override { segment_ = segment; }
   void start(double t, double* y) override;
   const std::vector<int>& guard_directions() const override { return directions_; }
-  int guard_priority(std::size_t) const override { return 0; }
+  int guard_priority(std::size_t guard) const override { return guard < directions_.size() - kinks_ ? 1 : 0; }
   Jump fire(std::size_t guard, double t, double* y) override;
   View view(double t, const double* y) const override;
-  std::string configuration_name() const override { return "smooth"; }
+  std::string configuration_name() const override { return stop_side_ != 0 ? "smooth, at a stop" : "smooth"; }
 
   StateLayout layout() const;
   std::vector<double> scales() const;
 
  private:
   double friction(const double* y, double* dz_dt) const;
+  // Active force less the law's force: M times the acceleration the jack would have.
+  double net_force(double t, const double* y) const;
+  void enter(int stop_side);
 
   const FrictionSystem& system_;
   const SmoothFrictionLaw& law_;
-  std::size_t n_, m_, iv_;
-  std::vector<int> directions_;  // the kinks: both directions
+  std::size_t n_, m_, ix_, iv_;
+  bool has_stops_;
+  int stop_side_ = 0;  // +-1 held at that stroke end, 0 free
+  // The guards: free, the two stroke ends then the kinks; at a stop, leaving
+  // it then the kinks.
+  std::size_t kinks_;
+  std::vector<int> directions_;
   mutable std::vector<double> dz_scratch_;
   int segment_ = 0;
 };
