@@ -211,6 +211,32 @@ TEST(Sweep, AFixedStepBeyondTheStabilityBoundIsReportedUnstable) {
   EXPECT_NEAR(result.rows[0].explicit_step_bound_s, 2 * 0.1 / equivalent_damping(ActuatorParameters{}), 1e-8);
 }
 
+TEST(Sweep, AnExplicitStepThatAmplifiesTheUndampedSpringIsReportedDivergedNotOk) {
+  // The 1 g block on its 1e4 N/m spring, undamped: omega = 3162 rad/s. Forward
+  // Euler amplifies an undamped mode at every step (by sqrt(1 + (h omega)^2));
+  // the eigenvalue bound, which counts only decaying modes, says nothing. At h
+  // = 3e-5 s friction still holds the growth (a 4.5 cm error, inaccurate but an
+  // answer); at h = 1e-4 s it does not, and the block flies off to 1e96 m.
+  SweepConfig c;
+  c.systems = {SystemKind::oscillator};
+  c.models = {JackModel::second_order};
+  c.methods = {"borello-fixed"};
+  c.masses_kg = {0.001};
+  c.bulk_moduli_Pa = {INFINITY};
+  c.ladders["step_s"] = {1e-4, 3e-5};
+  c.repeats = 1;
+  const auto result = run_sweep(c, nullptr);
+  ASSERT_EQ(result.rows.size(), 2u);
+  const SweepRow& diverged = find(result.rows, "borello-fixed", "h=0.0001");
+  EXPECT_EQ(diverged.status, RunStatus::unstable);
+  EXPECT_NE(diverged.status_detail.find("diverged"), std::string::npos) << diverged.status_detail;
+  EXPECT_GT(diverged.err_linf_m, 1e3);
+  const SweepRow& held = find(result.rows, "borello-fixed", "h=3e-05");
+  EXPECT_EQ(held.status, RunStatus::ok) << held.status_detail;
+  EXPECT_GT(held.err_linf_m, 1e-2);
+  EXPECT_LT(held.err_linf_m, 0.1);
+}
+
 TEST(Sweep, AConfigFileSelectsSubsetsAndPinsParameters) {
   SweepConfig c;
   apply_sweep_config_file(c, std::string(FRICTIONLAB_SOURCE_DIR) + "/examples/sweep-small-masses.toml");

@@ -184,6 +184,18 @@ SweepPlan plan_sweep(const SweepConfig& config) {
   return plan;
 }
 
+namespace {
+
+// The reference's range of positions and its largest distance from zero, and
+// at least the system's own position scale (a reference at rest has no range).
+double reference_excursion_m(const std::vector<double>& positions, double position_scale_m) {
+  if (positions.empty()) return INFINITY;
+  const auto [low, high] = std::minmax_element(positions.begin(), positions.end());
+  return std::max({*high - *low, std::abs(*high), std::abs(*low), position_scale_m});
+}
+
+}  // namespace
+
 SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, ReferenceCache& cache) {
   SweepRow row;
   row.sweep_case = sweep_case;
@@ -262,6 +274,20 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
   if (outcome.result.beyond_stability_bound)
     return ended(RunStatus::unstable, outcome.result.warnings.empty() ? "" : outcome.result.warnings.front());
   if (std::isnan(final_x)) return ended(RunStatus::unstable, "the position is not finite");
+  // A run that strays from the reference by more than ten times the whole
+  // excursion of the reference is not an inaccurate answer but none: an
+  // explicit step amplifying an undamped mode that friction no longer holds
+  // (the stability bound counts only the decaying ones), or an adaptive one at
+  // a tolerance too loose to follow the dynamics.
+  const double excursion =
+      reference_excursion_m(reference->positions, system->state_scales().at(system->position_index()));
+  if (!(row.err_linf_m <= 10.0 * excursion)) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "the position strays " << row.err_linf_m << " m from the reference, more than ten times its whole excursion ("
+      << excursion << " m): the run diverged";
+    return ended(RunStatus::unstable, s.str());
+  }
   return ended(RunStatus::ok, "");
 }
 
