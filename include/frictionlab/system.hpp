@@ -2,6 +2,7 @@
 // Coulomb contact. The system owns the physics; a strategy owns the time loop.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -54,6 +55,10 @@ class FrictionSystem {
   virtual double surface_velocity_m_per_s() const { return 0.0; }
   // End-of-stroke: |x| <= stroke_limit_m (infinite when the system has none).
   virtual double stroke_limit_m() const { return std::numeric_limits<double>::infinity(); }
+  // The stroke end a position sits on or beyond: +1, -1, or 0 inside the stroke (always, without stops).
+  int stroke_end_side(double position_m) const {
+    return std::abs(position_m) >= stroke_limit_m() ? (position_m > 0.0) - (position_m < 0.0) : 0;
+  }
 
   // Every force on the moving body except friction and inertia.
   virtual double active_force_N(Instant at, const double* y) const = 0;

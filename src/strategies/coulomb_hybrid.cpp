@@ -66,8 +66,7 @@ HybridMode CoulombHybrid::initial_mode(Instant when, const double* y) const {
     const double slip = y[iv_] - system_.surface_velocity_m_per_s();
     if (slip != 0.0) return {slip_mode_for(slip), 0};
   }
-  const int side = has_stops_ && std::abs(y[ix_]) >= system_.stroke_limit_m() ? static_cast<int>(sgn(y[ix_])) : 0;
-  return mode_at_rest(when, y, side);
+  return mode_at_rest(when, y, system_.stroke_end_side(y[ix_]));
 }
 
 void CoulombHybrid::start(double t, double* y) {

@@ -48,23 +48,24 @@ void SmoothFrictionProblem::rhs(double t, const double* y, double* dydt) {
 
 void SmoothFrictionProblem::roots(double t, const double* y, double* g) {
   std::size_t k = 0;
+  double resisting;  // the force the kinks see opposing the active force
   if (stop_side_ != 0) {
-    g[k++] = stop_side_ * net_force(t, y);
-  } else if (has_stops_) {
-    g[k++] = y[ix_] - system_.stroke_limit_m();
-    g[k++] = y[ix_] + system_.stroke_limit_m();
+    resisting = system_.active_force_N({t, segment_}, y);
+    g[k++] = stop_side_ * (resisting - friction(y, dz_scratch_.data()));
+  } else {
+    resisting = friction(y, dz_scratch_.data());
+    if (has_stops_) {
+      g[k++] = y[ix_] - system_.stroke_limit_m();
+      g[k++] = y[ix_] + system_.stroke_limit_m();
+    }
   }
-  if (kinks_ > 0) {
-    const double resisting =
-        stop_side_ != 0 ? system_.active_force_N({t, segment_}, y) : friction(y, dz_scratch_.data());
-    system_.kink_values({t, segment_}, y, resisting, g + k);
-  }
+  if (kinks_ > 0) system_.kink_values({t, segment_}, y, resisting, g + k);
 }
 
 void SmoothFrictionProblem::start(double t, double* y) {
   system_.initial_state(y);
   law_.initial_state(y + n_);
-  const int side = has_stops_ && std::abs(y[ix_]) >= system_.stroke_limit_m() ? static_cast<int>(sgn(y[ix_])) : 0;
+  const int side = system_.stroke_end_side(y[ix_]);
   enter(side != 0 && y[iv_] == 0.0 && side * net_force(t, y) > 0.0 ? side : 0);
 }
 

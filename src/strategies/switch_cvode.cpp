@@ -120,7 +120,7 @@ class SwitchModel : public HybridProblem {
   Instant at(double t) const { return {t, segment_}; }
   double slip(const double* y) const { return y[iv_] - system_.surface_velocity_m_per_s(); }
   int stop_side_of(const double* y) const {
-    return has_stops_ && std::abs(y[ix_]) >= system_.stroke_limit_m() ? static_cast<int>(sgn(y[ix_])) : 0;
+    return system_.stroke_end_side(y[ix_]);
   }
 
   double friction(double t, const double* y) const {
