@@ -7,7 +7,9 @@
 
 #include <cmath>
 
+#include "coulomb_hybrid.hpp"
 #include "event_loop.hpp"
+#include "frictionlab/actuator.hpp"
 #include "frictionlab/observer.hpp"
 #include "integrator.hpp"
 
@@ -251,5 +253,48 @@ TEST(IntegratorLayer, SamplesOnAFineGridAreThePackagesOwnInterpolantWithoutAPack
       EXPECT_GT(worst, 0.0);
       EXPECT_GE(integrator->interpolation_calls(), steps);
     }
+  }
+}
+
+// The event loop asks a step's grid points of the Coulomb problem in one
+// block; each must be what view() says of it alone, in every mode: sliding and
+// stuck, on the second-order jack (speed a state, friction the slip force or
+// the active force) and the first-order one (speed algebraic).
+TEST(IntegratorLayer, TheCoulombProblemViewsABlockOfSamplesAsItViewsEachAlone) {
+  for (JackModel model : {JackModel::second_order, JackModel::first_order}) {
+    const Actuator actuator(ActuatorParameters{}, model);
+    CoulombHybrid problem(actuator);
+    const std::size_t n = problem.size();
+    std::vector<double> y0(n);
+    problem.set_input_segment(1);  // after the step command
+    problem.start(0.01, y0.data());
+    const std::vector<double> scales = actuator.state_scales();
+    constexpr std::size_t count = 9;
+    std::vector<double> t(count), states(count * n);
+    for (std::size_t i = 0; i < count; ++i) {
+      t[i] = 0.01 + 1e-4 * static_cast<double>(i);
+      for (std::size_t j = 0; j < n; ++j)
+        states[i * n + j] = y0[j] + 0.1 * scales[j] * std::sin(1.0 + static_cast<double>(i * n + j));
+    }
+    auto views_agree = [&](const char* mode) {
+      std::vector<HybridProblem::View> block(count);
+      problem.view_block(t.data(), states.data(), count, block.data());
+      for (std::size_t i = 0; i < count; ++i) {
+        const HybridProblem::View alone = problem.view(t[i], states.data() + i * n);
+        EXPECT_EQ(block[i].velocity_m_per_s, alone.velocity_m_per_s) << to_string(model) << ", " << mode << ", sample " << i;
+        EXPECT_EQ(block[i].mode, alone.mode) << to_string(model) << ", " << mode << ", sample " << i;
+        EXPECT_EQ(block[i].friction_N, alone.friction_N) << to_string(model) << ", " << mode << ", sample " << i;
+      }
+      return block;
+    };
+    ASSERT_EQ(problem.configuration_name(), "stuck");
+    const std::vector<HybridProblem::View> stuck = views_agree("stuck");
+    EXPECT_NE(stuck[0].friction_N, stuck[1].friction_N);  // the active force, sample by sample
+    // The forward break-away guard is the stuck mode's first.
+    ASSERT_EQ(problem.guard_directions().at(0), +1);
+    problem.fire(0, 0.01, y0.data());
+    ASSERT_EQ(problem.configuration_name(), "slip_forward");
+    const std::vector<HybridProblem::View> sliding = views_agree("sliding");
+    EXPECT_NE(sliding[0].velocity_m_per_s, sliding[1].velocity_m_per_s);
   }
 }

@@ -3,7 +3,11 @@
 // block's history, a row reads back what was recorded.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "frictionlab/observer.hpp"
@@ -76,4 +80,53 @@ TEST(Recorder, AStateOfAnySizeSurvivesCopiesMovesAndAssignments) {
     for (int k = 0; k < 40; ++k) table.emplace_back(values.data(), size);
     for (const StateValues& s : table) holds(s);
   }
+}
+
+// A step's grid points reach an observer as one block; the recorder takes it
+// in one go. The rows must be those that recording each sample gives, for
+// every state size (the actuator's sizes are copied by their own code, others
+// by the general one, and more than eight values live on the heap), across
+// blocks that make the table grow.
+TEST(Recorder, ABlockOfSamplesIsRecordedAsTheSameRowsAsItsSamplesOneByOne) {
+  for (std::size_t size : {std::size_t{2}, std::size_t{4}, std::size_t{5}, std::size_t{6}, std::size_t{9}}) {
+    TrajectoryRecorder by_block, one_by_one;
+    for (int block = 0; block < 7; ++block) {
+      const std::size_t count = 3 + 5 * static_cast<std::size_t>(block);
+      std::vector<double> t(count), states(count * size);
+      std::vector<ContactSample> contact(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        t[i] = block + 0.01 * static_cast<double>(i);
+        for (std::size_t j = 0; j < size; ++j) states[i * size + j] = t[i] * 10.0 + static_cast<double>(j);
+        contact[i] = {-t[i], i % 3 == 0 ? FrictionMode::stuck : FrictionMode::slip_backward, 0.5 * t[i]};
+      }
+      const SampleBlock samples{count, size, t.data(), states.data(), contact.data()};
+      by_block.record_block(samples);
+      for (std::size_t i = 0; i < count; ++i) one_by_one.record(samples[i]);
+    }
+    ASSERT_EQ(by_block.rows.size(), one_by_one.rows.size());
+    for (std::size_t r = 0; r < by_block.rows.size(); ++r) {
+      const auto &a = by_block.rows[r], &b = one_by_one.rows[r];
+      ASSERT_EQ(a.state.size(), size);
+      EXPECT_EQ(a.t_s, b.t_s);
+      EXPECT_TRUE(std::equal(a.state.begin(), a.state.end(), b.state.begin(), b.state.end())) << "row " << r;
+      EXPECT_EQ(a.velocity_m_per_s, b.velocity_m_per_s);
+      EXPECT_EQ(a.mode, b.mode);
+      EXPECT_EQ(a.friction_N, b.friction_N);
+    }
+  }
+}
+
+// The strategies search the output times for each step's points, so the times
+// must be in order; a recorder refuses any other, naming the entry.
+TEST(Recorder, OutputTimesOutOfOrderOrNotFiniteAreRefusedNamingTheEntry) {
+  EXPECT_NO_THROW(TrajectoryRecorder({0.0, 0.1, 0.1, 0.3}));
+  EXPECT_NO_THROW(TrajectoryRecorder(std::vector<double>{}));
+  try {
+    TrajectoryRecorder({0.0, 0.2, 0.1});
+    ADD_FAILURE() << "accepted times out of order";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("entry 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(TrajectoryRecorder({0.0, std::nan(""), 0.3}), std::invalid_argument);
+  EXPECT_THROW(TrajectoryRecorder({0.0, INFINITY}), std::invalid_argument);
 }

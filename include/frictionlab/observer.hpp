@@ -22,6 +22,28 @@ struct Sample {
   double friction_N;
 };
 
+// What a sample says of the friction contact beyond the state vector.
+struct ContactSample {
+  double velocity_m_per_s;  // jack speed (a state, or algebraic for first order)
+  FrictionMode mode;
+  double friction_N;
+};
+
+// A step's samples at once (the output grid's points inside one step): count
+// rows of state_size values, each with its time and its contact.
+struct SampleBlock {
+  std::size_t count;
+  std::size_t state_size;
+  const double* t_s;
+  const double* states;  // row i at states + i * state_size
+  const ContactSample* contact;
+
+  Sample operator[](std::size_t i) const {
+    return {t_s[i], states + i * state_size, state_size, contact[i].velocity_m_per_s, contact[i].mode,
+            contact[i].friction_N};
+  }
+};
+
 struct ModeEvent {
   double t_s;
   FrictionMode from;
@@ -45,9 +67,16 @@ class Observer {
   virtual ~Observer() = default;
   // Called once before the first sample.
   virtual void begin(const StateLayout& /*layout*/) {}
-  // Empty: a sample at every step the strategy takes (including both ends).
+  // The times to sample at, non-decreasing. Empty: a sample at every step the
+  // strategy takes (including both ends).
   virtual const std::vector<double>& output_times() const = 0;
   virtual void record(const Sample& sample) = 0;
+  // What record() does with each of the block's samples, in order; an
+  // observer may take them in one go (a fine grid's samples are most of what
+  // it records).
+  virtual void record_block(const SampleBlock& block) {
+    for (std::size_t i = 0; i < block.count; ++i) record(block[i]);
+  }
   virtual void on_event(const ModeEvent&) {}
 };
 
@@ -90,8 +119,10 @@ class StateValues {
 
  private:
   // Every sample of a grid comes through here. A copy of a size known at
-  // compile time is a few moves with memcpy (GCC calls memmove for std::copy
-  // even then): the actuator's state sizes are spelled out.
+  // compile time is a few moves (GCC calls memmove for a copy of a size known
+  // only at run time): the actuator's state sizes are spelled out. Copied as
+  // doubles, not with memcpy: memcpy's stores may alias anything, so a
+  // recorder appending rows read its own end pointer again after each copy.
   // Out of line, so that a row of the usual size saves no registers for it
   // (a tenth of recording a sample).
   [[gnu::noinline, gnu::cold]] void copy_to_heap(const double* values) {
@@ -101,11 +132,15 @@ class StateValues {
   void copy_in(const double* values) {
     double* to = size_ > inline_capacity ? heap_.get() : inline_.data();
     switch (size_) {
-      case 4: std::memcpy(to, values, 4 * sizeof(double)); break;
-      case 5: std::memcpy(to, values, 5 * sizeof(double)); break;
-      case 6: std::memcpy(to, values, 6 * sizeof(double)); break;
+      case 4: copy_fixed<4>(values, to); break;
+      case 5: copy_fixed<5>(values, to); break;
+      case 6: copy_fixed<6>(values, to); break;
       default: std::copy(values, values + size_, to);
     }
+  }
+  template <std::size_t N>
+  static void copy_fixed(const double* __restrict values, double* __restrict to) {
+    for (std::size_t i = 0; i < N; ++i) to[i] = values[i];
   }
 
   std::size_t size_;
@@ -141,10 +176,12 @@ struct PrefaultedAllocator {
 class TrajectoryRecorder : public Observer {
  public:
   TrajectoryRecorder() = default;
-  explicit TrajectoryRecorder(std::vector<double> output_times) : times_(std::move(output_times)) {}
+  // Throws std::invalid_argument unless the times are finite and non-decreasing.
+  explicit TrajectoryRecorder(std::vector<double> output_times);
   const std::vector<double>& output_times() const override { return times_; }
   void begin(const StateLayout& layout) override;
   void record(const Sample& sample) override;
+  void record_block(const SampleBlock& block) override;
   void on_event(const ModeEvent& event) override { events.push_back(event); }
   // The position column of every recorded row.
   std::vector<double> positions() const;
@@ -158,6 +195,12 @@ class TrajectoryRecorder : public Observer {
           velocity_m_per_s(sample.velocity_m_per_s),
           mode(sample.mode),
           friction_N(sample.friction_N) {}
+    Row(double t, const double* values, std::size_t size, const ContactSample& contact)
+        : t_s(t),
+          state(values, size),
+          velocity_m_per_s(contact.velocity_m_per_s),
+          mode(contact.mode),
+          friction_N(contact.friction_N) {}
     double t_s;
     StateValues state;
     double velocity_m_per_s;

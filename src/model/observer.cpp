@@ -1,8 +1,13 @@
 #include "frictionlab/observer.hpp"
 
+#include "unrolled_sizes.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <new>
+#include <sstream>
+#include <stdexcept>
 #include <utility>
 
 // Under AddressSanitizer every block comes from operator new, which it guards.
@@ -114,6 +119,19 @@ std::vector<double> output_grid(double t_end_s, double dt_out_s) {
   return grid;
 }
 
+TrajectoryRecorder::TrajectoryRecorder(std::vector<double> output_times) : times_(std::move(output_times)) {
+  for (std::size_t i = 0; i < times_.size(); ++i) {
+    if (!std::isfinite(times_[i]) || (i > 0 && times_[i] < times_[i - 1])) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "output times: entry " << i << " (" << times_[i] << " s) must be finite and not before the one ahead of it"
+        << (i > 0 ? " (" : "");
+      if (i > 0) s << times_[i - 1] << " s)";
+      throw std::invalid_argument(s.str());
+    }
+  }
+}
+
 std::vector<double> TrajectoryRecorder::positions() const {
   std::vector<double> x;
   x.reserve(rows.size());
@@ -130,6 +148,33 @@ void TrajectoryRecorder::begin(const StateLayout& layout) {
 
 void TrajectoryRecorder::record(const Sample& sample) {
   rows.emplace_back(sample);
+}
+
+namespace {
+
+// A block's rows, the state size a constant where it is the actuator's (so
+// that a row's copy is a few moves, unrolled_sizes.hpp). Flattened: the
+// vector's append is otherwise a call per row, which GCC no longer inlines
+// once there are four loops of it.
+template <class Rows, std::size_t Size>
+[[gnu::flatten]] void append_rows(Rows& rows, const SampleBlock& block) {
+  // The block's fields in locals: a row's stores could alias them as far as
+  // the compiler knows (its size is a size_t too), and they were read again
+  // for every row.
+  const std::size_t count = block.count, n = Size != 0 ? Size : block.state_size;
+  const double *t = block.t_s, *states = block.states;
+  const ContactSample* contact = block.contact;
+  for (std::size_t i = 0; i < count; ++i) rows.emplace_back(t[i], states + i * n, n, contact[i]);
+}
+
+}  // namespace
+
+void TrajectoryRecorder::record_block(const SampleBlock& block) {
+  // Grown as emplace_back would grow it (reserving just enough at each block
+  // would reallocate at every one).
+  if (rows.capacity() - rows.size() < block.count)
+    rows.reserve(std::max(rows.size() + block.count, 2 * rows.capacity()));
+  with_state_size(block.state_size, [&](auto size) { append_rows<decltype(rows), decltype(size)::value>(rows, block); });
 }
 
 }  // namespace frictionlab

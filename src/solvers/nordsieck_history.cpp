@@ -81,32 +81,39 @@ bool NordsieckHistory::find(void* cvode_memory) {
 // each lower term in turn (N_VLinearCombination_Serial's order, and for q = 1
 // N_VLinearSum_Serial's, which gives the same bits). Unrolled for the
 // actuator's sizes and BDF's orders (unrolled_sizes.hpp): a grid's sample is
-// the whole cost of the grid.
+// the whole cost of the grid. The history's pointers, t_n and h come in as
+// locals: stores into y might alias the members as far as the compiler knows,
+// and they were loaded again for every sample.
 template <int Order, std::size_t Size>
-[[gnu::always_inline]] inline void NordsieckHistory::sum_of(double s, double* y) const {
+[[gnu::always_inline]] inline void NordsieckHistory::sum_of(double s, const double* const* z, double* y) const {
   const int q = Order != 0 ? Order : order_;
   const std::size_t n = Size != 0 ? Size : n_;
   std::array<double, kMaxOrder + 1> c;
   c[0] = 1.0;
   for (int j = 1; j <= q; ++j) c[static_cast<std::size_t>(j)] = c[static_cast<std::size_t>(j - 1)] * s;
-  // Summed in locals: y might alias the history as far as the compiler knows.
-  std::array<double, Size != 0 ? Size : 1> local;
-  double* value = Size != 0 ? local.data() : y;
-  const double* top = z_[static_cast<std::size_t>(q)];
-  for (std::size_t i = 0; i < n; ++i) value[i] = c[static_cast<std::size_t>(q)] * top[i];
-  for (int j = q - 1; j >= 0; --j) {
-    const double* z = z_[static_cast<std::size_t>(j)];
-    const double c_j = c[static_cast<std::size_t>(j)];
-    for (std::size_t i = 0; i < n; ++i) value[i] += c_j * z[i];
+  if (Size != 0) {
+    // Summed in locals, stored once.
+    std::array<double, Size != 0 ? Size : 1> value;
+    const double* top = z[q];
+    for (std::size_t i = 0; i < n; ++i) value[i] = c[static_cast<std::size_t>(q)] * top[i];
+    for (int j = q - 1; j >= 0; --j)
+      for (std::size_t i = 0; i < n; ++i) value[i] += c[static_cast<std::size_t>(j)] * z[j][i];
+    for (std::size_t i = 0; i < n; ++i) y[i] = value[i];
+    return;
   }
-  if (Size != 0) std::copy(value, value + n, y);
+  const double* top = z[q];
+  for (std::size_t i = 0; i < n; ++i) y[i] = c[static_cast<std::size_t>(q)] * top[i];
+  for (int j = q - 1; j >= 0; --j)
+    for (std::size_t i = 0; i < n; ++i) y[i] += c[static_cast<std::size_t>(j)] * z[j][i];
 }
 
 // A step's grid points: the same sum at each, inlined into one loop.
 template <int Order, std::size_t Size>
 void NordsieckHistory::sum_many_of(const double* times, std::size_t count, double* y) const {
   const std::size_t n = Size != 0 ? Size : n_;
-  for (std::size_t k = 0; k < count; ++k) sum_of<Order, Size>((times[k] - t_n_) / h_, y + k * n);
+  const std::array<const double*, kMaxOrder + 1> z = z_;
+  const double t_n = t_n_, h = h_;
+  for (std::size_t k = 0; k < count; ++k) sum_of<Order, Size>((times[k] - t_n) / h, z.data(), y + k * n);
 }
 
 }  // namespace frictionlab

@@ -61,7 +61,7 @@ class NordsieckHistory {
   bool find(void* cvode_memory);
   // y = sum_j s^j z_j; Order and Size are 0 where known at run time only.
   template <int Order, std::size_t Size>
-  void sum_of(double s, double* y) const;
+  void sum_of(double s, const double* const* z, double* y) const;
   // The same at each of count times.
   template <int Order, std::size_t Size>
   void sum_many_of(const double* times, std::size_t count, double* y) const;

@@ -1,5 +1,6 @@
 #include "coulomb_hybrid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace frictionlab {
@@ -132,6 +133,26 @@ HybridProblem::View CoulombHybrid::view(double t, const double* y) const {
 HybridProblem::View CoulombHybrid::view_computed(double t, const double* y) const {
   const Instant when = at(t);
   return {velocity(mode_, when, y), mode_.friction, friction_force(mode_, when, y)};
+}
+
+// The same as view() at each sample, the mode's case chosen once for the block.
+void CoulombHybrid::view_block(const double* t, const double* states, std::size_t count, View* views) const {
+  const std::size_t n = system_.state_size();
+  const FrictionMode mode = mode_.friction;
+  if (second_order_ && mode != FrictionMode::stuck) {
+    const double slip_N = coulomb_.slip_force(mode);
+    const double* speed = states + iv_;
+    for (std::size_t i = 0; i < count; ++i) views[i] = {speed[i * n], mode, slip_N};
+    return;
+  }
+  if (second_order_) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* y = states + i * n;
+      views[i] = {y[iv_], mode, system_.active_force_N(at(t[i]), y)};
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < count; ++i) views[i] = view_computed(t[i], states + i * n);
 }
 
 void CoulombHybrid::roots(double t, const double* y, double* g) {

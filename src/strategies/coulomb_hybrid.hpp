@@ -76,6 +76,7 @@ class CoulombHybrid : public HybridProblem {
   int guard_priority(std::size_t guard) const override;
   Jump fire(std::size_t guard, double t, double* y) override;
   View view(double t, const double* y) const override;
+  void view_block(const double* t, const double* states, std::size_t count, View* views) const override;
   std::string configuration_name() const override { return to_string(mode_); }
 
   // The mode of the initial state (slip if the slip speed is non-zero).

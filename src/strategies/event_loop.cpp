@@ -78,6 +78,19 @@ class ChatterGuard {
   std::deque<long> steps_;
 };
 
+// The first time not before t in the sorted [first, last): searched by
+// doubling from first, then bisection, since a step usually holds the next few
+// dozen of a grid's points (a scan cost 5 instructions a point on Figure 3's
+// grid, a bisection over the whole grid 13 probes a step).
+std::vector<double>::const_iterator first_not_before(std::vector<double>::const_iterator first,
+                                                     std::vector<double>::const_iterator last, double t) {
+  std::ptrdiff_t below = 0, span = 1;  // first[below] < t, where below > 0
+  const std::ptrdiff_t size = last - first;
+  if (size == 0 || !(first[0] < t)) return first;
+  while (span < size && first[span] < t) below = span, span *= 2;
+  return std::lower_bound(first + below + 1, first + std::min(span, size), t);
+}
+
 // What the integrator sees of the problem: everything as it is, except that
 // armed guards (exactly zero where the configuration started, see
 // event_loop.hpp) are parked on their quiet side.
@@ -158,7 +171,9 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
   ArmedRoots integrated(problem);
   const std::unique_ptr<Integrator> integrator = make_integrator(integrated);
 
-  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe, g_start, g_end, g_mid, grid_states;
+  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe, g_start, g_end, g_mid;
+  std::vector<double> grid_states;  // a step's samples
+  std::vector<HybridProblem::View> grid_contacts;
   double t = 0.0;
   int segment = segment_at(t);
   problem.set_input_segment(segment);
@@ -234,11 +249,9 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
       throw SolverError(s.str());
     }
     // The samples this step will take: the grid's points up to its end and
-    // the midpoint guard read. (Scanned, not searched: a step holds few of the
-    // grid's points; the scan is reused below unless an event cuts the step.)
+    // the midpoint guard read (reused below unless an event cuts the step).
     const auto grid_left = wanted.begin() + static_cast<long>(next_output);
-    auto before_step_end = grid_left;
-    while (before_step_end != wanted.end() && *before_step_end < t_step) ++before_step_end;
+    auto before_step_end = first_not_before(grid_left, wanted.end(), t_step);
     auto through_step_end = before_step_end;
     while (through_step_end != wanted.end() && *through_step_end == t_step) ++through_step_end;
     integrator->expect_samples(static_cast<std::size_t>(through_step_end - grid_left) + (any_directed ? 1 : 0));
@@ -323,8 +336,10 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
       // Grown, never shrunk: resizing down and up again zero-filled the rows
       // each time (9 instructions a sample on Figure 3's grid).
       if (grid_states.size() < count * n) grid_states.resize(count * n);
+      if (grid_contacts.size() < count) grid_contacts.resize(count);
       integrator->interpolate_many(&*grid_left, count, n, grid_states.data());
-      for (std::size_t i = 0; i < count; ++i) record(grid_left[static_cast<long>(i)], grid_states.data() + i * n);
+      problem.view_block(&*grid_left, grid_states.data(), count, grid_contacts.data());
+      observer.record_block({count, n, &*grid_left, grid_states.data(), grid_contacts.data()});
     }
     for (auto at = inside; at < reached; ++at) record(t_reached, state_reached);
     if (reached > grid_left) steps_without_output = 0;

@@ -48,12 +48,14 @@ class HybridProblem : public IntegrableProblem {
   // Applies the reset of the guard that fired to y and enters the next configuration.
   virtual Jump fire(std::size_t guard, double t, double* y) = 0;
 
-  struct View {
-    double velocity_m_per_s;
-    FrictionMode mode;
-    double friction_N;
-  };
+  using View = ContactSample;
   virtual View view(double t, const double* y) const = 0;
+  // view() at each of count samples (rows of size() values) inside one step
+  // of the current configuration.
+  virtual void view_block(const double* t, const double* states, std::size_t count, View* views) const {
+    const std::size_t n = size();
+    for (std::size_t i = 0; i < count; ++i) views[i] = view(t[i], states + i * n);
+  }
   virtual std::string configuration_name() const = 0;
 
   std::size_t root_count() const final { return guard_directions().size(); }
