@@ -105,6 +105,14 @@ class SundialsIntegrator : public Integrator {
     std::copy(values, values + interpolated_.size(), y);
   }
 
+  // The same samples interpolate() gives one by one: asked of the package
+  // until the polynomial is worth reading, from the polynomial after that.
+  void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
+    std::size_t i = 0;
+    for (; i < count && !polynomial_read_; ++i) interpolate(times[i], states + i * size);
+    if (i < count) polynomial_.evaluate_many(times + i, count - i, states + i * size);
+  }
+
   long interpolation_calls() const override { return interpolation_calls_; }
 
   std::vector<std::size_t> roots_found() override {

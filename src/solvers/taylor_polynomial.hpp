@@ -31,12 +31,20 @@ class TaylorPolynomial {
     }
   }
 
-  void evaluate(double t, double* y) const {
-    const double tau = t - t_end_;
+  void evaluate(double t, double* y) const { evaluate_many(&t, 1, y); }
+  // At count times, into count rows of n values.
+  void evaluate_many(const double* times, std::size_t count, double* y) const {
     // Unrolled for the sizes of the actuator's state as well as the orders
-    // BDF uses: a sample of the grid costs a third less.
+    // BDF uses: a sample of the grid costs a third less. Chosen once for all
+    // the times: the choice cost as much as the sum.
     with_state_size(n_, [&](auto size) {
-      with_bdf_order(order_, [&](auto order) { horner<decltype(order)::value, decltype(size)::value>(tau, y); });
+      with_bdf_order(order_, [&](auto order) {
+        constexpr std::size_t constant_size = decltype(size)::value;
+        const std::size_t n = constant_size != 0 ? constant_size : n_;
+        const double t_end = t_end_;
+        for (std::size_t k = 0; k < count; ++k)
+          horner<decltype(order)::value, constant_size>(times[k] - t_end, y + k * n);
+      });
     });
   }
 
