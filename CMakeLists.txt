@@ -46,6 +46,7 @@ add_library(frictionlab
   src/solvers/cvode_integrator.cpp
   src/solvers/nordsieck_history.cpp
   src/solvers/ida_integrator.cpp
+  src/solvers/ida_history.cpp
   src/solvers/arkode_integrator.cpp
   ${strategy_sources}
   src/io/atomic_file.cpp

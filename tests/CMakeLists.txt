@@ -17,6 +17,7 @@ add_executable(frictionlab_tests
   test_rates_jacobian.cpp
   test_integrator_layer.cpp
   test_nordsieck_history.cpp
+  test_ida_history.cpp
   test_constant_layout.cpp
   test_fixed_step_seam.cpp
   test_smooth_friction.cpp
@@ -29,7 +30,7 @@ add_executable(frictionlab_tests
 target_include_directories(frictionlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/src/strategies ${PROJECT_SOURCE_DIR}/src/solvers)
 target_link_libraries(frictionlab_tests PRIVATE frictionlab GTest::gtest_main nlohmann_json::nlohmann_json
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+  SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 target_compile_definitions(frictionlab_tests PRIVATE
   FRICTIONLAB_CLI="$<TARGET_FILE:frictionlab_cli>"
   FRICTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

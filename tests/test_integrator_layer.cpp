@@ -214,8 +214,8 @@ TEST(IntegratorLayer, AGuardHeldAtZeroThatLeavesMidSegmentFiresWhereItLeaves) {
 
 // A fine output grid is filled without asking the package for every sample:
 // on CVODE from its own history (the same bits as CVodeGetDky,
-// test_nordsieck_history.cpp), on IDA from the step's polynomial read once as
-// Taylor coefficients at the step's end (the same polynomial, to round-off).
+// test_nordsieck_history.cpp), on IDA from the step's polynomial formed once
+// from its own history (the same polynomial, to round-off, test_ida_history.cpp).
 TEST(IntegratorLayer, SamplesOnAFineGridAreThePackagesOwnInterpolantWithoutAPackageCallEach) {
   for (const IntegratorFactory* make : {&kCvode, &kIda}) {
     const bool cvode = make == &kCvode;
@@ -237,6 +237,10 @@ TEST(IntegratorLayer, SamplesOnAFineGridAreThePackagesOwnInterpolantWithoutAPack
       integrator->expect_samples(1);
       integrator->interpolate(at, asked);
       integrator->expect_samples(50);
+      // On IDA a step's first sample from its history is the package's own
+      // (it shows the history); the later ones are the polynomial's.
+      double first[2];
+      if (!cvode) integrator->interpolate(t_previous + 0.5 * theta * (t - t_previous), first);
       integrator->interpolate(at, read);
       for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(asked[i] - read[i]) / (1.0 + std::abs(asked[i])));
       t_previous = t;
@@ -252,6 +256,9 @@ TEST(IntegratorLayer, SamplesOnAFineGridAreThePackagesOwnInterpolantWithoutAPack
       // everywhere would mean the polynomial was never read.
       EXPECT_GT(worst, 0.0);
       EXPECT_GE(integrator->interpolation_calls(), steps);
+      // The lone sample and the history's first: reading the polynomial as
+      // Taylor coefficients took order + 1 calls a step instead of one.
+      EXPECT_LE(integrator->interpolation_calls(), 2 * steps);
     }
   }
 }

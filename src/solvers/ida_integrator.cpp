@@ -3,6 +3,7 @@
 
 #include <ida/ida.h>
 
+#include "ida_history.hpp"
 #include "integrator.hpp"
 #include "sundials_integrator.hpp"
 #include "sundials_support.hpp"
@@ -82,6 +83,7 @@ class IdaIntegrator : public SundialsIntegrator {
         matrix_(n_, context_),
         solver_(yy_, matrix_, context_),
         memory_(IDACreate(context_), IDAFree),
+        history_(n_, context_),
         rtol_(settings.rtol),
         max_steps_(settings.max_steps),
         max_error_test_failures_(settings.max_error_test_failures),
@@ -128,6 +130,7 @@ class IdaIntegrator : public SundialsIntegrator {
     stop_time_ = stop_time;
     t_ = t;
     new_polynomial();
+    history_.restart(t);
   }
 
   Stop step(double next_output, double& t_reached) override {
@@ -136,6 +139,7 @@ class IdaIntegrator : public SundialsIntegrator {
     counted_ = true;
     throw_callback_error("IDASolve", t_);
     check(flag, "IDASolve", Package::ida, t_, &data_.solver_message);
+    history_.stepped(memory_.get());
     t_reached = t_;
     if (flag == IDA_ROOT_RETURN) return Stop::root;
     if (flag == IDA_TSTOP_RETURN) return Stop::stop_time;
@@ -144,6 +148,23 @@ class IdaIntegrator : public SundialsIntegrator {
 
   // The consistent state: after a restart, IDACalcIC's corrected unknowns.
   const double* state() const override { return yy_.data(); }
+
+  // From IDA's own history where it can (ida_history.hpp), else the package.
+  void interpolate(double t, double* y) override {
+    if (history_.evaluate(memory_.get(), &t, 1, y)) return;
+    SundialsIntegrator::interpolate(t, y);
+  }
+  void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
+    if (history_.evaluate(memory_.get(), times, count, states)) return;
+    SundialsIntegrator::interpolate_many(times, count, size, states);
+  }
+  void expect_samples(std::size_t count) override {
+    SundialsIntegrator::expect_samples(count);
+    history_.expect(count);
+  }
+  long interpolation_calls() const override {
+    return SundialsIntegrator::interpolation_calls() + history_.package_calls();
+  }
 
 
 
@@ -157,6 +178,7 @@ class IdaIntegrator : public SundialsIntegrator {
   sundials::DenseMatrix matrix_;
   sundials::DenseLinearSolver solver_;
   sundials::SolverMemory memory_;
+  IdaHistory history_;
   double rtol_;
   long max_steps_;
   int max_error_test_failures_, max_convergence_failures_;

@@ -8,31 +8,13 @@
 
 #include <cvode/cvode.h>
 
+#include "noting_vector.hpp"
 #include "unrolled_sizes.hpp"
 
 namespace frictionlab {
-namespace {
-
-// What the noting linear combination saw, for the call being made on this thread.
-struct Noted {
-  int count = -1;
-  std::array<const double*, 13> vectors{};
-};
-thread_local Noted* noting = nullptr;
-
-int noting_linear_combination(int count, realtype* c, N_Vector* vectors, N_Vector z) {
-  if (noting != nullptr) {
-    noting->count = count;
-    for (int i = 0; i < count && i < static_cast<int>(noting->vectors.size()); ++i)
-      noting->vectors[static_cast<std::size_t>(i)] = N_VGetArrayPointer(vectors[i]);
-  }
-  return N_VLinearCombination_Serial(count, c, vectors, z);
-}
-
-}  // namespace
 
 NordsieckHistory::NordsieckHistory(std::size_t n, SUNContext context) : probe_(n, context), n_(n) {
-  static_cast<N_Vector>(probe_)->ops->nvlinearcombination = noting_linear_combination;
+  make_noting(probe_);
 }
 
 bool NordsieckHistory::read_step(void* cvode_memory) {
@@ -58,10 +40,8 @@ bool NordsieckHistory::read_step(void* cvode_memory) {
 }
 
 bool NordsieckHistory::find(void* cvode_memory) {
-  Noted noted;
-  noting = &noted;
-  const int flag = CVodeGetDky(cvode_memory, t_n_, 0, probe_);
-  noting = nullptr;
+  int flag = 0;
+  const NotedCombination noted = noted_during([&] { return CVodeGetDky(cvode_memory, t_n_, 0, probe_); }, flag);
   ++package_calls_;
   // CVodeGetDky hands over z_q, z_(q-1), ..., z_0, in that order.
   if (flag < 0 || noted.count != order_ + 1) return !(broken_ = true);

@@ -31,6 +31,15 @@ class TaylorPolynomial {
     }
   }
 
+  // The polynomial's coefficients as they are: row k (n values) the
+  // coefficient of (t - t_end)^k, for k = 0..order.
+  void assign(double t_end, int order, std::size_t n, const double* coefficients) {
+    t_end_ = t_end;
+    order_ = order;
+    n_ = n;
+    coefficients_.assign(coefficients, coefficients + static_cast<std::size_t>(order + 1) * n);
+  }
+
   void evaluate(double t, double* y) const { evaluate_many(&t, 1, y); }
   // At count times, into count rows of n values.
   void evaluate_many(const double* times, std::size_t count, double* y) const {
