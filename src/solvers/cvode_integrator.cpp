@@ -41,6 +41,9 @@ class CvodeIntegrator : public SundialsIntegrator {
         max_convergence_failures_(settings.max_convergence_failures) {
     absolute_tolerances(settings, abstol_);
     check(N_VEnableFusedOps_Serial(y_, SUNTRUE), "N_VEnableFusedOps_Serial", Package::cvode, 0.0);
+    // Samples from CVODE's own history where it can (nordsieck_history.hpp):
+    // the same bits as CVodeGetDky, which is asked otherwise.
+    use_history(&history_);
   }
 
   void restart(double t, const double* y, const std::vector<int>& directions, double stop_time) override {
@@ -86,20 +89,6 @@ class CvodeIntegrator : public SundialsIntegrator {
   }
 
   const double* state() const override { return y_.data(); }
-
-  // From CVODE's own history where it can (nordsieck_history.hpp): the same
-  // bits as CVodeGetDky, which is asked otherwise.
-  void interpolate(double t, double* y) override {
-    if (history_.evaluate(memory_.get(), &t, 1, y)) return;
-    SundialsIntegrator::interpolate(t, y);
-  }
-  void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
-    if (history_.evaluate(memory_.get(), times, count, states)) return;
-    Integrator::interpolate_many(times, count, size, states);
-  }
-  long interpolation_calls() const override {
-    return SundialsIntegrator::interpolation_calls() + history_.package_calls();
-  }
 
  private:
   void* memory() const override { return memory_.get(); }

@@ -26,12 +26,13 @@
 #include <vector>
 
 #include "noting_vector.hpp"
+#include "sample_history.hpp"
 #include "sundials_support.hpp"
 #include "taylor_polynomial.hpp"
 
 namespace frictionlab {
 
-class IdaHistory {
+class IdaHistory : public SampleHistory {
  public:
   IdaHistory(std::size_t n, SUNContext context);
 
@@ -43,14 +44,14 @@ class IdaHistory {
   // polynomial costs about what one IDAGetDky call does, so a lone sample (a
   // guard read at the step's midpoint) is left to the package; the step is
   // read when more are expected, or at the third sample asked (bisection).
-  void expect(std::size_t count) { expected_ = count; }
+  void expect(std::size_t count) override { expected_ = count; }
 
   // y(t) at count times (sorted) in the last step, into count rows of n
   // values; false where this cannot give them (no step yet, the coefficients
   // did not agree, a time before the step): the caller asks the package.
-  bool evaluate(void* ida_memory, const double* times, std::size_t count, double* y);
+  bool evaluate(void* ida_memory, const double* times, std::size_t count, double* y) override;
 
-  long package_calls() const { return package_calls_; }
+  long package_calls() const override { return package_calls_; }
   // Steps whose coefficients did not agree (left to the package).
   long steps_refused() const { return refused_; }
   long steps_read() const { return read_; }

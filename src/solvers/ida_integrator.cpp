@@ -91,6 +91,8 @@ class IdaIntegrator : public SundialsIntegrator {
         analytic_jacobian_(settings.analytic_jacobian && problem.has_iteration_matrix()) {
     absolute_tolerances(settings, abstol_);
     for (std::size_t i = 0; i < n_; ++i) yp_.data()[i] = 0.0;
+    // Samples from IDA's own history where it can (ida_history.hpp), else the package.
+    use_history(&history_);
   }
 
   void restart(double t, const double* y, const std::vector<int>& directions, double stop_time) override {
@@ -149,22 +151,6 @@ class IdaIntegrator : public SundialsIntegrator {
   // The consistent state: after a restart, IDACalcIC's corrected unknowns.
   const double* state() const override { return yy_.data(); }
 
-  // From IDA's own history where it can (ida_history.hpp), else the package.
-  void interpolate(double t, double* y) override {
-    if (history_.evaluate(memory_.get(), &t, 1, y)) return;
-    SundialsIntegrator::interpolate(t, y);
-  }
-  void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
-    if (history_.evaluate(memory_.get(), times, count, states)) return;
-    SundialsIntegrator::interpolate_many(times, count, size, states);
-  }
-  void expect_samples(std::size_t count) override {
-    SundialsIntegrator::expect_samples(count);
-    history_.expect(count);
-  }
-  long interpolation_calls() const override {
-    return SundialsIntegrator::interpolation_calls() + history_.package_calls();
-  }
 
 
 

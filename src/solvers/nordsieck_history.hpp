@@ -22,11 +22,12 @@
 #include <array>
 #include <cstddef>
 
+#include "sample_history.hpp"
 #include "sundials_support.hpp"
 
 namespace frictionlab {
 
-class NordsieckHistory {
+class NordsieckHistory : public SampleHistory {
  public:
   NordsieckHistory(std::size_t n, SUNContext context);
 
@@ -40,7 +41,7 @@ class NordsieckHistory {
   // where the history cannot give them (it was found wanting, no step was
   // taken yet, or a time lies outside the step): then ask CVodeGetDky, which
   // refuses the last with its own message.
-  bool evaluate(void* cvode_memory, const double* times, std::size_t count, double* y) {
+  bool evaluate(void* cvode_memory, const double* times, std::size_t count, double* y) override {
     if (count == 0) return true;
     if (!step_read_ && !read_step(cvode_memory)) return false;
     if (!(times[0] >= earliest_ && times[count - 1] <= latest_)) return false;
@@ -49,7 +50,7 @@ class NordsieckHistory {
   }
 
   // CVodeGetDky calls it made (finding and checking the vectors).
-  long package_calls() const { return package_calls_; }
+  long package_calls() const override { return package_calls_; }
   bool usable() const { return !broken_; }
 
  private:

@@ -10,6 +10,7 @@
 
 #include "frictionlab/solver_error.hpp"
 #include "integrator.hpp"
+#include "sample_history.hpp"
 #include "sundials_support.hpp"
 #include "taylor_polynomial.hpp"
 
@@ -93,27 +94,30 @@ class SundialsIntegrator : public Integrator {
   // the step than that, or once as many have been asked directly (an event
   // located by bisection). Both evaluate the same polynomial: they differ by
   // round-off.
-  void expect_samples(std::size_t count) override { expected_samples_ = static_cast<long>(count); }
-
-  void interpolate(double t, double* y) override {
-    if (!polynomial_read_ && polynomial_worth_reading()) read_polynomial();
-    if (polynomial_read_) return polynomial_.evaluate(t, y);
-    ++direct_samples_;
-    ++interpolation_calls_;
-    sundials::check(calls_.get_dky(memory(), t, 0, interpolated_), calls_.get_dky_name, calls_.package, t);
-    const double* values = interpolated_.data();
-    std::copy(values, values + interpolated_.size(), y);
+  // A package's own history, where the integrator has one, comes first.
+  void expect_samples(std::size_t count) override {
+    expected_samples_ = static_cast<long>(count);
+    if (history_ != nullptr) history_->expect(count);
   }
 
-  // The same samples interpolate() gives one by one: asked of the package
-  // until the polynomial is worth reading, from the polynomial after that.
+  void interpolate(double t, double* y) override {
+    if (history_ != nullptr && history_->evaluate(memory(), &t, 1, y)) return;
+    package_sample(t, y);
+  }
+
+  // The same samples interpolate() gives one by one: from the history, or
+  // asked of the package until the polynomial is worth reading and from the
+  // polynomial after that.
   void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
+    if (history_ != nullptr && history_->evaluate(memory(), times, count, states)) return;
     std::size_t i = 0;
-    for (; i < count && !polynomial_read_; ++i) interpolate(times[i], states + i * size);
+    for (; i < count && !polynomial_read_; ++i) package_sample(times[i], states + i * size);
     if (i < count) polynomial_.evaluate_many(times + i, count - i, states + i * size);
   }
 
-  long interpolation_calls() const override { return interpolation_calls_; }
+  long interpolation_calls() const override {
+    return interpolation_calls_ + (history_ != nullptr ? history_->package_calls() : 0);
+  }
 
   std::vector<std::size_t> roots_found() override {
     std::vector<int> found(directions_.size(), 0);
@@ -144,6 +148,8 @@ class SundialsIntegrator : public Integrator {
   }
 
   virtual void* memory() const = 0;
+  // The package's own history (owned by the derived integrator), if it has one.
+  void use_history(SampleHistory* history) { history_ = history; }
 
   // Absolute tolerance of each unknown: the fraction of its typical size.
   static void absolute_tolerances(const IntegratorSettings& settings, sundials::Vector& abstol) {
@@ -207,6 +213,16 @@ class SundialsIntegrator : public Integrator {
     s.error_test_failures += c.error_test_failures;
   }
 
+  void package_sample(double t, double* y) {
+    if (!polynomial_read_ && polynomial_worth_reading()) read_polynomial();
+    if (polynomial_read_) return polynomial_.evaluate(t, y);
+    ++direct_samples_;
+    ++interpolation_calls_;
+    sundials::check(calls_.get_dky(memory(), t, 0, interpolated_), calls_.get_dky_name, calls_.package, t);
+    const double* values = interpolated_.data();
+    std::copy(values, values + interpolated_.size(), y);
+  }
+
   bool polynomial_worth_reading() {
     if (calls_.get_last_order == nullptr) return false;
     if (order_ < 0)
@@ -230,6 +246,7 @@ class SundialsIntegrator : public Integrator {
   }
 
   SolverStats total_;
+  SampleHistory* history_ = nullptr;
   TaylorPolynomial polynomial_;  // the last step's, when polynomial_read_
   bool polynomial_read_ = false;
   int order_ = -1;  // of the last step's polynomial; -1: not asked yet
