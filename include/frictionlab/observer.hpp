@@ -3,7 +3,6 @@
 #pragma once
 
 #include <array>
-#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -190,11 +189,8 @@ class TrajectoryRecorder : public Observer {
     // Built from a sample where it is stored (record's emplace_back: no
     // temporary row moved in and destroyed, a third of a sample's recording).
     explicit Row(const Sample& sample)
-        : t_s(sample.t_s),
-          state(sample.state, sample.state_size),
-          velocity_m_per_s(sample.velocity_m_per_s),
-          mode(sample.mode),
-          friction_N(sample.friction_N) {}
+        : Row(sample.t_s, sample.state, sample.state_size,
+              {sample.velocity_m_per_s, sample.mode, sample.friction_N}) {}
     Row(double t, const double* values, std::size_t size, const ContactSample& contact)
         : t_s(t),
           state(values, size),

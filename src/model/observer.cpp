@@ -1,7 +1,5 @@
 #include "frictionlab/observer.hpp"
 
-#include "unrolled_sizes.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -9,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "unrolled_sizes.hpp"
 
 // Under AddressSanitizer every block comes from operator new, which it guards.
 #if defined(__has_feature)

@@ -51,13 +51,13 @@ bool IdaHistory::read_step(void* ida_memory, double t, double* y) {
   ++package_calls_;
   if (flag < 0) return false;
   std::copy(probe_.data(), probe_.data() + n_, y);  // the package's own sample
-  order_ = noted.count - 1;
+  const int order = noted.count - 1;
   // Order k needs k steps since the restart (IDA climbs one order a step).
-  if (order_ < 1 || order_ > kMaxOrder || order_ > steps_) return ++refused_, false;
+  if (order < 1 || order > kMaxOrder || order > steps_) return ++refused_, false;
   // The coefficients these psi give at t against those IDA used.
   const double delt = t - t_n_;
   double c = 1.0, previous_psi = 0.0;
-  for (int j = 1; j <= order_; ++j) {
+  for (int j = 1; j <= order; ++j) {
     c = c * (delt + previous_psi) / psi_[static_cast<std::size_t>(j - 1)];
     previous_psi = psi_[static_cast<std::size_t>(j - 1)];
     if (!(std::abs(c - noted.coefficients[static_cast<std::size_t>(j)]) <= 1e-9)) return ++refused_, false;
@@ -65,10 +65,10 @@ bool IdaHistory::read_step(void* ida_memory, double t, double* y) {
   // sum_j c_j(d) phi_j as a polynomial in d = t - t_n: c_j is c_(j-1) times
   // (d + psi_(j-2)) / psi_(j-1), so its powers' coefficients follow from
   // c_(j-1)'s, and each power's vector is the sum of the phi_j it appears in.
-  const std::size_t q = static_cast<std::size_t>(order_);
+  const std::size_t q = static_cast<std::size_t>(order);
   std::array<double, kMaxOrder + 1> power{};  // c_j's coefficients, power k at [k]
   power[0] = 1.0;
-  coefficients_.assign((q + 1) * n_, 0.0);
+  double* coefficients = polynomial_.reset(t_n_, order, n_);
   for (std::size_t j = 0; j <= q; ++j) {
     if (j > 0) {
       const double shift = j >= 2 ? psi_[j - 2] : 0.0, span = psi_[j - 1];
@@ -77,9 +77,8 @@ bool IdaHistory::read_step(void* ida_memory, double t, double* y) {
     }
     const double* phi = noted.vectors[j];
     for (std::size_t k = 0; k <= j; ++k)
-      for (std::size_t i = 0; i < n_; ++i) coefficients_[k * n_ + i] += power[k] * phi[i];
+      for (std::size_t i = 0; i < n_; ++i) coefficients[k * n_ + i] += power[k] * phi[i];
   }
-  polynomial_.assign(t_n_, order_, n_, coefficients_.data());
   step_ = Step::read;
   ++read_;
   return true;

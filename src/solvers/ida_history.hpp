@@ -66,11 +66,9 @@ class IdaHistory : public SampleHistory {
   long steps_ = -1;  // since the restart; -1: the history was lost (a failed query)
   double h_used_ = 0.0;
   enum class Step { unread, read, refused } step_ = Step::unread;
-  int order_ = 0;
   double t_n_ = 0.0, earliest_ = 0.0;
   std::array<double, kMaxOrder + 1> psi_{};
-  std::vector<double> coefficients_;  // of the step's polynomial, (order + 1) rows of n
-  TaylorPolynomial polynomial_;
+  TaylorPolynomial polynomial_;  // the last step's, once read
   std::size_t expected_ = 0, asked_ = 0;  // in the step
   long package_calls_ = 0, refused_ = 0, read_ = 0;
 };

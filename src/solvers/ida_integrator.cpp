@@ -151,10 +151,6 @@ class IdaIntegrator : public SundialsIntegrator {
   // The consistent state: after a restart, IDACalcIC's corrected unknowns.
   const double* state() const override { return yy_.data(); }
 
-
-
-
-
  private:
   void* memory() const override { return memory_.get(); }
   long uncounted_jacobian_evals() const override { return data_.jacobian_residual_evals; }

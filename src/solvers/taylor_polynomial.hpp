@@ -31,13 +31,14 @@ class TaylorPolynomial {
     }
   }
 
-  // The polynomial's coefficients as they are: row k (n values) the
-  // coefficient of (t - t_end)^k, for k = 0..order.
-  void assign(double t_end, int order, std::size_t n, const double* coefficients) {
+  // A polynomial of the order whose coefficients the caller writes: row k
+  // (n values, zeroed here) the coefficient of (t - t_end)^k, k = 0..order.
+  double* reset(double t_end, int order, std::size_t n) {
     t_end_ = t_end;
     order_ = order;
     n_ = n;
-    coefficients_.assign(coefficients, coefficients + static_cast<std::size_t>(order + 1) * n);
+    coefficients_.assign(static_cast<std::size_t>(order + 1) * n, 0.0);
+    return coefficients_.data();
   }
 
   void evaluate(double t, double* y) const { evaluate_many(&t, 1, y); }

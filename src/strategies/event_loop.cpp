@@ -84,7 +84,7 @@ class ChatterGuard {
 // grid, a bisection over the whole grid 13 probes a step).
 std::vector<double>::const_iterator first_not_before(std::vector<double>::const_iterator first,
                                                      std::vector<double>::const_iterator last, double t) {
-  std::ptrdiff_t below = 0, span = 1;  // first[below] < t, where below > 0
+  std::ptrdiff_t below = 0, span = 1;  // first[below] < t throughout
   const std::ptrdiff_t size = last - first;
   if (size == 0 || !(first[0] < t)) return first;
   while (span < size && first[span] < t) below = span, span *= 2;
