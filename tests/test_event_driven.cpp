@@ -4,6 +4,7 @@
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
+#include "frictionlab/scenarios.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "support.hpp"
 
@@ -65,15 +66,10 @@ TEST_P(SolversAgree, CvodeIdaAndArkodeGiveTheSameActuatorResponse) {
   // The events that matter physically (the break-away, reversals) agree in time.
   ASSERT_GE(cvode.trajectory.events.size(), 1u);
   EXPECT_LT(max_position_difference(a, cvode.trajectory, ida.trajectory), 1e-8);
-  // ARKODE's steps agree as closely as IDA's: at t_end, a step's end, within
-  // 1.4e-12 m of a tight reference at 0.1 kg. Its dense output between steps
-  // does not: the Lagrange interpolant restarts from a line after every restart
-  // (a kink, the command step), and ARKODE's first steps after one grow fast.
-  // Its error on the grid is a lottery of where the samples fall in those
-  // steps: 6e-11 to 1.8e-7 m at 0.1 kg over twenty grids from 0.9 to 1.09 ms
-  // (docs/decisions.md, "ARKODE's dense output").
+  // ARKODE's steps and its dense output between them (Hermite's cubic, whole
+  // from the first step after a restart) agree as closely as IDA's.
   EXPECT_LT(std::abs(cvode.trajectory.positions().back() - arkode.trajectory.positions().back()), 2e-11);
-  EXPECT_LT(max_position_difference(a, cvode.trajectory, arkode.trajectory), 3e-7);
+  EXPECT_LT(max_position_difference(a, cvode.trajectory, arkode.trajectory), 1e-8);
   for (const auto* other : {&ida, &arkode}) {
     ASSERT_GE(other->trajectory.events.size(), 1u);
     EXPECT_NEAR(cvode.trajectory.events[0].t_s, other->trajectory.events[0].t_s, 1e-8);
@@ -81,6 +77,55 @@ TEST_P(SolversAgree, CvodeIdaAndArkodeGiveTheSameActuatorResponse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Figure3Masses, SolversAgree, ::testing::Values(0.1, 1.0, 10.0, 1000.0));
+
+// Without friction the oscillator is x0 cos(w t) whatever the method, and its
+// velocity zeros still restart the integrator twice a period. ARKODE's error
+// grew as rtol tightened (4.8e-4, 3.5e-5, 6.8e-6 m at rtol 1e-6, 1e-8, 1e-10):
+// its Newton iteration accepted stages against a stale iteration matrix after
+// small step-size changes, and its Lagrange dense output restarted from a line
+// after every event (docs/decisions.md, "ARKODE's Newton iteration and dense
+// output"). Each hundredfold tightening must now buy at least a tenfold gain.
+TEST(EventDriven, EveryEventDrivenSolverConvergesOnTheFrictionlessOscillator) {
+  OscillatorParameters p;
+  p.static_friction_N = 0.0;
+  p.dynamic_friction_N = 0.0;
+  const Oscillator oscillator(p);
+  const double omega = std::sqrt(p.stiffness_N_per_m / p.mass_kg);
+  for (const char* method : {"event-cvode", "event-ida", "event-arkode"}) {
+    std::vector<double> errors;
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+      StrategySettings s;
+      s.rtol = rtol;
+      s.atol = 1e-14;  // the error is rtol's alone
+      const auto r = run(*make_strategy(method, s), oscillator, 1e-4);
+      double worst = 0.0;
+      for (const auto& row : r.trajectory.rows)
+        worst = std::max(worst, std::abs(row.state[0] - p.initial_position_m * std::cos(omega * row.t_s)));
+      errors.push_back(worst);
+    }
+    EXPECT_LT(errors[1], 0.1 * errors[0]) << method << ": " << errors[0] << " -> " << errors[1];
+    EXPECT_LT(errors[2], 0.1 * errors[1]) << method << ": " << errors[1] << " -> " << errors[2];
+    EXPECT_LT(errors[2], 3e-9) << method;
+  }
+}
+
+// On the slow ramp (stick-slip every 56 ms on 1e9 Pa oil) ARKODE's break-aways
+// came 14 us early at rtol 1e-10 and its error grew with every cycle.
+TEST(EventDriven, ArkodeFindsTheSlowRampsStickSlipEventsWhereCvodeDoes) {
+  const Actuator ramp(scenario_parameters("low-speed-ramp"), JackModel::second_order);
+  StrategySettings tight;
+  tight.rtol = 1e-12;
+  tight.atol = 1e-14;
+  const auto reference = run(*event_cvode(tight), ramp, 1e-4);
+  const auto arkode = run(*make_strategy("event-arkode", tolerances(1e-10)), ramp, 1e-4);
+  ASSERT_EQ(arkode.trajectory.events.size(), reference.trajectory.events.size());
+  ASSERT_GE(reference.trajectory.events.size(), 10u);
+  for (std::size_t i = 0; i < reference.trajectory.events.size(); ++i) {
+    EXPECT_EQ(arkode.trajectory.events[i].cause, reference.trajectory.events[i].cause) << i;
+    EXPECT_NEAR(arkode.trajectory.events[i].t_s, reference.trajectory.events[i].t_s, 1e-7) << i;
+  }
+  EXPECT_LT(max_position_difference(ramp, reference.trajectory, arkode.trajectory), 1e-8);
+}
 
 TEST(EventDriven, TheMasslessDaeIsTheFirstOrderDegradedModel) {
   ActuatorParameters p;

@@ -32,6 +32,11 @@ PackageCalls arkode_calls() {
 // accurate, L-stable DIRK (ARK4(3)6L[2]SA's implicit table, order 4): a
 // one-step method, so a restart needs no order ramp.
 class ArkodeIntegrator : public SundialsIntegrator {
+  // |gamma / gamma_previous - 1| above which ARKODE re-forms its iteration
+  // matrix: any change larger than round-off (a zero or negative value
+  // would select ARKODE's default, 0.2).
+  static constexpr double gamma_change_reforming_matrix = 1e-12;
+
  public:
   ArkodeIntegrator(IntegrableProblem& problem, const IntegratorSettings& settings)
       : SundialsIntegrator(problem, settings, arkode_calls()),
@@ -54,11 +59,27 @@ class ArkodeIntegrator : public SundialsIntegrator {
       void* mem = memory();
       check(ARKStepSetTableNum(mem, ARKODE_ARK436L2SA_DIRK_6_3_4, ARKODE_ERK_NONE), "ARKStepSetTableNum", Package::arkode, t);
       check(ARKStepSVtolerances(mem, rtol_, abstol_), "ARKStepSVtolerances", Package::arkode, t);
-      // The output grid and root finding read the dense output: Lagrange
-      // interpolation through recent step values, which ARKODE recommends for
-      // stiff problems (its default Hermite interpolant lost 2e-7 m between
-      // the long steps of a creeping 0.1 kg jack at rtol 1e-10).
-      check(ARKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE), "ARKStepSetInterpolantType", Package::arkode, t);
+      // The output grid and root finding read the dense output. Hermite's
+      // cubic needs only the step's own ends (y and f at both), so it is
+      // whole from the first step after a restart. The Lagrange interpolant
+      // rebuilds its history from the restart point: a line through two
+      // points over the first step, a parabola over the second, while those
+      // steps grow fast; located roots and grid samples there were off by up
+      // to 1e-7 m, and breakaways came microseconds early (docs/decisions.md,
+      // "ARKODE's Newton iteration and dense output").
+      check(ARKStepSetInterpolantType(mem, ARK_INTERP_HERMITE), "ARKStepSetInterpolantType", Package::arkode, t);
+      // Any change of the step size re-forms the iteration matrix I - gamma J
+      // (the Jacobian itself is kept). ARKODE judges a stage converged when
+      // its correction times the estimated convergence rate is small, and
+      // carries that rate over from earlier solves; on these piecewise-linear
+      // modes the rate measured with a current matrix is round-off, so after
+      // a step-size change below its default 20 % threshold the first
+      // correction against the stale matrix was accepted, leaving every stage
+      // wrong by the change's fraction of the predictor's error. The embedded
+      // error estimate cannot see an error all stages share: on the
+      // frictionless oscillator a 1.6 % change put 6e-5 m/s into one step at
+      // rtol 1e-8. Re-forming the matrix resets the rate.
+      check(ARKStepSetDeltaGammaMax(mem, gamma_change_reforming_matrix), "ARKStepSetDeltaGammaMax", Package::arkode, t);
       check(ARKStepSetUserData(mem, &data_), "ARKStepSetUserData", Package::arkode, t);
       check(ARKStepSetErrHandlerFn(mem, sundials::capture_error, &data_.solver_message), "ARKStepSetErrHandlerFn", Package::arkode, t);
       check(ARKStepSetLinearSolver(mem, solver_, matrix_), "ARKStepSetLinearSolver", Package::arkode, t);
