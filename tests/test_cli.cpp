@@ -28,6 +28,11 @@ Outcome cli(const std::string& args) {
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 
 // Runs a shell snippet (which starts a command, signals it and echoes its
 // exit status) and returns what it echoed.
@@ -340,6 +345,18 @@ TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOn
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.stderr_text.find("is the journal of another sweep"), std::string::npos) << o.stderr_text;
   ASSERT_TRUE(exists(journal));
+
+  // A complete line that is not a row of this sweep, under its fingerprint, is
+  // refused naming its line (it reached the "whole" CSV as a row before); the
+  // journal is kept as it was and nothing is written.
+  const std::string kept = read_file(journal);
+  std::ofstream(journal, std::ios::app) << "\n71\tok\toscillator,short,row\n";
+  o = cli(sweep.substr(std::string(FRICTIONLAB_CLI).size() + 1) + " --resume --out " + dir + "/cut.csv");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("cut.csv.partial', line "), std::string::npos) << o.stderr_text;
+  EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
+  EXPECT_FALSE(exists(dir + "/cut.csv"));
+  std::ofstream(journal, std::ios::trunc) << kept;
 
   ASSERT_EQ(std::system((sweep + " --resume --out " + dir + "/cut.csv 2>/dev/null").c_str()), 0);
   EXPECT_FALSE(exists(journal)) << "removed once the outputs are written";

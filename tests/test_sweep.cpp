@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "frictionlab/sweep.hpp"
+#include "sweep_journal.hpp"
 #include "support.hpp"
 
 using namespace frictionlab;
@@ -253,4 +254,154 @@ TEST(Sweep, AConfigFileSelectsSubsetsAndPinsParameters) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("mass_list"), std::string::npos);
   }
+}
+
+// A resumed row reaches the final CSV only as a row of this sweep: whole,
+// unchanged since it was written (its checksum), every column of its kind and
+// its case's identity columns the case's. Anything else refuses the journal,
+// naming the line, before a row is taken from it.
+namespace {
+
+struct JournalledSweep {
+  SweepConfig config;
+  std::vector<std::string> lines;  // the journal of a finished sweep, header first
+};
+
+JournalledSweep journalled_sweep() {
+  JournalledSweep s;
+  s.config = small_oscillator_sweep();
+  s.config.methods = {"borello-fixed", "event-cvode"};
+  s.config.ladders["step_s"] = {4e-6};
+  s.config.ladders["rtol"] = {1e-5, 1e-7};
+  s.config.journal_path = frictionlab::testing::temp("sweep.csv.partial");
+  run_sweep(s.config, nullptr);
+  std::ifstream in(s.config.journal_path);
+  for (std::string line; std::getline(in, line);) s.lines.push_back(line);
+  s.config.resume = true;
+  return s;
+}
+
+// The refusal's message when the journal holds these lines, or "" if resumed.
+std::string resume_refusal(const SweepConfig& config, const std::vector<std::string>& lines) {
+  {
+    std::ofstream out(config.journal_path, std::ios::binary | std::ios::trunc);
+    for (const std::string& line : lines) out << line << '\n';
+  }
+  try {
+    run_sweep(config, nullptr);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
+
+TEST(SweepJournal, AResumedSweepTakesItsIntactRowsAndRunsOnlyTheRest) {
+  JournalledSweep s = journalled_sweep();
+  ASSERT_EQ(s.lines.size(), 4u);  // the fingerprint and three rows
+  const std::vector<std::string> journal = {s.lines[0], s.lines[2]};
+  std::size_t ran = 0;
+  {
+    std::ofstream out(s.config.journal_path, std::ios::trunc);
+    for (const std::string& line : journal) out << line << '\n';
+  }
+  const SweepResult resumed = run_sweep(s.config, [&](const SweepRow& row) { ran += row.rank >= 0 ? 1 : 0; });
+  EXPECT_EQ(ran, 2u);
+  std::size_t from_journal = 0;
+  for (const SweepRow& row : resumed.rows)
+    if (row.rank < 0) {
+      ++from_journal;
+      EXPECT_EQ(row.csv_line, s.lines[2].substr(s.lines[2].rfind('\t') + 1));
+    }
+  EXPECT_EQ(from_journal, 1u);
+}
+
+TEST(SweepJournal, ALineThatIsNotAnIntactRowOfThisSweepRefusesTheJournalNamingIt) {
+  const JournalledSweep s = journalled_sweep();
+  ASSERT_EQ(s.lines.size(), 4u);
+  const std::string& header = s.lines[0];
+  const std::string row = s.lines[1].substr(s.lines[1].rfind('\t') + 1);  // its CSV row
+  const std::size_t index = std::stoul(s.lines[1]);
+  const std::string status = s.lines[1].substr(s.lines[1].find('\t') + 1,
+                                               s.lines[1].find('\t', s.lines[1].find('\t') + 1) - s.lines[1].find('\t') - 1);
+  // A row edited and its checksum made anew: what only the columns show.
+  auto forged = [&](std::size_t at, const std::string& csv) {
+    RunStatus st = RunStatus::ok;
+    for (RunStatus candidate : {RunStatus::ok, RunStatus::unstable, RunStatus::chattering, RunStatus::solver_failure,
+                                RunStatus::reference_failure})
+      if (status == to_string(candidate)) st = candidate;
+    return journal_line(at, st, csv);
+  };
+  auto column_replaced = [&](std::size_t column, const std::string& value) {
+    std::vector<std::string> fields;
+    std::string field;
+    bool quoted = false;
+    for (char c : row) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) fields.push_back(field), field.clear();
+      else field += c;
+    }
+    fields.push_back(field);
+    fields.at(column) = value;
+    std::string joined;
+    for (std::size_t i = 0; i < fields.size(); ++i) joined += (i ? "," : "") + fields[i];
+    return joined;
+  };
+  std::string number_changed = s.lines[1];
+  const std::size_t digit = number_changed.find_first_of("123456789", number_changed.rfind('\t') + 60);
+  number_changed[digit] = number_changed[digit] == '9' ? '8' : '9';
+  const std::string huge(3'000'000, 'x');
+  std::string random_bytes;
+  for (int i = 0; i < 200; ++i) random_bytes += static_cast<char>((i * 73 + 41) % 255 + 1);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"not 'index<TAB>status", {header, s.lines[1], "71\tok\toscillator,short,row"}},
+      {"not 'index<TAB>status", {header, "garbage without tabs"}},
+      {"its checksum does not match", {header, number_changed}},
+      {"its checksum does not match", {header, s.lines[1].substr(0, 80), s.lines[1].substr(80)}},  // a newline inside
+      {"its checksum does not match", {header, s.lines[1] + std::string(3, '\0')}},
+      {"not 'index<TAB>status", {header, huge}},
+      {"", {header, random_bytes}},
+      {"is not a case number", {header, "-1\tok\t0\t" + row}},
+      {"is not one of this sweep's 3", {header, forged(3, row)}},
+      {"appears a second time", {header, s.lines[1], s.lines[1]}},
+      {"is not a status", {header, std::to_string(index) + "\tfine\t0\t" + row}},
+      {"columns, a sweep row has", {header, forged(index, row + ",1")}},
+      {"columns, a sweep row has", {header, forged(index, "oscillator,short,row")}},
+      {"column mass_kg ('10') is not case", {header, forged(index, column_replaced(6, "10"))}},
+      {"column method", {header, forged(index, column_replaced(3, "event-ida"))}},
+      {"is not case", {header, forged(index == 0 ? 1 : 0, row)}},  // another case's row
+      {"column status", {header, journal_line(index, status == "unstable" ? RunStatus::ok : RunStatus::unstable, row)}},
+      {"column err_linf_m ('abc') is not a number", {header, forged(index, column_replaced(11, "abc"))}},
+      {"column err_linf_m ('1e999') is not a number", {header, forged(index, column_replaced(11, "1e999"))}},
+      {"column steps ('-5') is not a count", {header, forged(index, column_replaced(26, "-5"))}},
+      {"column steps ('2.5') is not a count", {header, forged(index, column_replaced(26, "2.5"))}},
+      {"a quote inside the unquoted field", {header, forged(index, column_replaced(12, "1\"2"))}},
+      {"without its closing quote", {header, forged(index, column_replaced(36, "\"open"))}},
+  };
+  for (const auto& [expected, lines] : cases) {
+    const std::string message = resume_refusal(s.config, lines);
+    SCOPED_TRACE(expected);
+    ASSERT_FALSE(message.empty()) << "resumed from a journal it should have refused";
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    EXPECT_NE(message.find("line "), std::string::npos) << message;
+    EXPECT_LT(message.size(), 600u) << "one line, not the journal's contents";
+  }
+  // The line named is the line at fault: the third here.
+  EXPECT_NE(resume_refusal(s.config, {header, s.lines[1], "71\tok\toscillator,short,row"}).find("line 3,"),
+            std::string::npos);
+  // Intact, it resumes; a last line cut short (the interruption's) is dropped
+  // and its case run again.
+  EXPECT_EQ(resume_refusal(s.config, {header, s.lines[1], s.lines[2]}), "");
+  {
+    std::ofstream out(s.config.journal_path, std::ios::trunc);
+    out << header << '\n' << s.lines[1] << '\n' << s.lines[2].substr(0, 50);
+  }
+  EXPECT_NO_THROW(run_sweep(s.config, nullptr));
+  // A journal holding only its fingerprint, cut before its newline, holds no rows.
+  {
+    std::ofstream out(s.config.journal_path, std::ios::trunc);
+    out << header;
+  }
+  EXPECT_NO_THROW(run_sweep(s.config, nullptr));
 }

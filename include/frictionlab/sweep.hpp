@@ -130,6 +130,18 @@ struct SweepResult {
 // on_done is called (serialised) after each case.
 SweepResult run_sweep(const SweepConfig& config, const std::function<void(const SweepRow&)>& on_done);
 
+// The sweep CSV's columns in order (the rank column aside): what
+// write_sweep_csv writes, and what a journal's rows are checked against when
+// a sweep resumes. identity: the case's own (system to accuracy_setting);
+// text: free, quoted where it may hold a comma; number: empty (not measured)
+// or a number; count: empty (not run) or a non-negative integer.
+enum class SweepColumnKind { identity, status, text, number, count };
+struct SweepColumn {
+  const char* name;
+  SweepColumnKind kind;
+};
+const std::vector<SweepColumn>& sweep_csv_columns();
+
 // with_rank: a last column, the MPI rank that ran each row.
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows, bool with_rank = false);
 // One row, as write_sweep_csv writes it.

@@ -402,13 +402,28 @@ SweepResult run_sweep(const SweepConfig& config, const std::function<void(const 
   return finish(*work);
 }
 
+const std::vector<SweepColumn>& sweep_csv_columns() {
+  using K = SweepColumnKind;
+  static const std::vector<SweepColumn> columns = {
+      {"system", K::identity}, {"scenario", K::identity}, {"model", K::identity}, {"method", K::identity},
+      {"family", K::identity}, {"method_parameters", K::identity}, {"mass_kg", K::identity},
+      {"bulk_modulus_Pa", K::identity}, {"accuracy_setting", K::identity}, {"status", K::status},
+      {"status_detail", K::text}, {"err_linf_m", K::number}, {"err_rms_m", K::number}, {"err_final_m", K::number},
+      {"event_time_err_s", K::number}, {"events_matched", K::count}, {"events_missed", K::count},
+      {"events_spurious", K::count}, {"static_error_m", K::number}, {"stick_slip_transitions", K::count},
+      {"reversals", K::count}, {"lost_motion_mean_s", K::number}, {"lost_motion_err_s", K::number},
+      {"model_err_linf_m", K::number}, {"wall_s", K::number}, {"wall_runs", K::count}, {"steps", K::count},
+      {"rhs_evals", K::count}, {"rhs_evals_jacobian", K::count}, {"jac_evals", K::count}, {"root_evals", K::count},
+      {"events", K::count}, {"restarts", K::count}, {"stiffness_ratio", K::number},
+      {"fastest_eigenvalue_per_s", K::number}, {"explicit_step_bound_s", K::number},
+      {"reference_trust_m", K::number}};
+  return columns;
+}
+
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows, bool with_rank) {
-  out << "system,scenario,model,method,family,method_parameters,mass_kg,bulk_modulus_Pa,accuracy_setting,status,status_detail,err_linf_m,err_rms_m,err_final_m,"
-         "event_time_err_s,events_matched,events_missed,events_spurious,static_error_m,stick_slip_transitions,reversals,"
-         "lost_motion_mean_s,lost_motion_err_s,model_err_linf_m,wall_s,wall_runs,"
-         "steps,rhs_evals,rhs_evals_jacobian,jac_evals,root_evals,events,restarts,stiffness_ratio,"
-         "fastest_eigenvalue_per_s,explicit_step_bound_s,reference_trust_m"
-      << (with_rank ? ",rank\n" : "\n");
+  const std::vector<SweepColumn>& columns = sweep_csv_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i == 0 ? "" : ",") << columns[i].name;
+  out << (with_rank ? ",rank\n" : "\n");
   for (const auto& r : rows) write_sweep_csv_row(out, r, with_rank);
 }
 

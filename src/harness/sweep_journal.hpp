@@ -24,12 +24,20 @@ std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const Referen
 // a journal's, run by an earlier job).
 SweepRow row_written_elsewhere(const SweepCase& sweep_case, RunStatus status, std::string csv_line, int rank);
 
+// A journal line without its newline: "index<TAB>status<TAB>checksum<TAB>CSV
+// row", the checksum (FNV-1a, 16 hex digits) of the rest as written, so that a
+// line changed or damaged since is refused on --resume.
+std::string journal_line(std::size_t index, RunStatus status, const std::string& csv_row);
+
 class SweepJournal {
  public:
   // With resume, the rows of a journal of the same sweep at path are read
   // into rows (csv_line and status set) and marked in done; the journal
-  // is then appended to. Without resume (or without a journal to resume) it
-  // starts afresh.
+  // is then appended to. Every complete line must be a row of this sweep,
+  // each column of its kind and its case's identity columns the case's,
+  // under an intact checksum, or the journal is refused (InputError naming
+  // the line) before anything is read into rows. Without resume (or without
+  // a journal to resume) it starts afresh.
   SweepJournal(const std::string& path, const std::vector<SweepCase>& cases, const ReferenceCache& cache, bool resume,
                std::vector<SweepRow>& rows, std::vector<char>& done);
   // Appends case index's finished row and flushes (callers serialise calls).
