@@ -25,6 +25,7 @@ add_executable(frictionlab_tests
   test_switch_cvode.cpp
   test_scenarios.cpp
   test_properties.cpp
+  test_convergence.cpp
 )
 # The integrator-layer and journal tests reach the private seams (src/strategies,
 # src/solvers, src/harness).

@@ -315,7 +315,10 @@ namespace {
 // On the chirp with 1e9 Pa oil at 1 kg, the stuck jack's active force rises
 // above FSJ by 0.026 N for 86 us near t = 1.545 s and falls back: shorter than
 // CVODE's steps, so root finding at the steps' ends alone saw no sign change
-// and the jack stayed stuck (a 0.11 mm error for the rest of the run).
+// and the jack stayed stuck (a 0.11 mm error for the rest of the run). The
+// loop reads the guards at each step's midpoint too, and where they curve
+// towards firing, at the peak of the parabola through the three readings:
+// ARKODE's longer steps hid the peak from the midpoint at rtol 1e-6 and 1e-8.
 TEST(GrazingBreakAway, AForceAboveTheStaticFrictionForLessThanAStepStillBreaksTheContactAway) {
   ActuatorParameters p = scenario_parameters("chirp");
   p.bulk_modulus_Pa = 1e9;  // (t_end_s stays: it sets the chirp's sweep rate)
@@ -324,14 +327,15 @@ TEST(GrazingBreakAway, AForceAboveTheStaticFrictionForLessThanAStepStillBreaksTh
   const ModeEvent* grazing = first_entry(reference.trajectory.events, FrictionMode::slip_forward, 1.544);
   ASSERT_NE(grazing, nullptr);
   ASSERT_LT(grazing->t_s, 1.5455);
-  for (double rtol : {1e-8, 1e-9, 1e-10}) {
-    for (const char* method : {"event-cvode", "event-ida"}) {
+  for (double rtol : {1e-6, 1e-8, 1e-9, 1e-10}) {
+    for (const char* method : {"event-cvode", "event-ida", "event-arkode"}) {
       const auto r = run(*make_strategy(method, tolerances(rtol)), actuator, 1e-4);
       const ModeEvent* found = first_entry(r.trajectory.events, FrictionMode::slip_forward, 1.544);
       ASSERT_NE(found, nullptr) << method << " rtol " << rtol;
-      EXPECT_NEAR(found->t_s, grazing->t_s, 1e-5) << method << " rtol " << rtol;
+      // (at rtol 1e-6 within the 86 us the force stays above FSJ)
+      EXPECT_NEAR(found->t_s, grazing->t_s, rtol < 1e-7 ? 1e-5 : 8.6e-5) << method << " rtol " << rtol;
       EXPECT_EQ(r.trajectory.events.size(), reference.trajectory.events.size()) << method << " rtol " << rtol;
-      EXPECT_LT(testing::max_position_difference(actuator, r.trajectory, reference.trajectory), 1e-6)
+      EXPECT_LT(testing::max_position_difference(actuator, r.trajectory, reference.trajectory), rtol < 1e-7 ? 1e-6 : 1e-5)
           << method << " rtol " << rtol;
     }
   }

@@ -19,7 +19,7 @@ struct Figure3Spec {
   StrategySettings settings = [] {
     StrategySettings s;
     s.rtol = 1e-10;
-    s.atol = 1e-10;
+    s.atol = default_atol_fraction(s.rtol);
     return s;
   }();
   std::string overlay_method;        // empty: no overlay

@@ -42,6 +42,10 @@ struct RunResult {
   FrictionMode final_mode = FrictionMode::stuck;
 };
 
+// The absolute tolerance fraction a run takes when only rtol is given:
+// rtol / 100, at most 1e-10 (1e-10 at the default rtol 1e-8 and looser).
+inline double default_atol_fraction(double rtol) { return rtol / 100.0 < 1e-10 ? rtol / 100.0 : 1e-10; }
+
 // The settings every strategy of a family reads, and each method's own
 // parameters by name (see MethodInfo::parameters).
 struct StrategySettings {
@@ -50,7 +54,7 @@ struct StrategySettings {
   // each state as a fraction of its typical size (FrictionSystem::state_scales()),
   // so a spool in millimetres and a pressure in 1e7 Pa are held alike.
   double rtol = 1e-8;
-  double atol = 1e-10;
+  double atol = 1e-10;  // the command line and Python: default_atol_fraction(rtol) unless given
   // Chattering/Zeno guard of event-driven methods: more than max_events mode
   // changes within event_window_s of simulated time stops the run.
   long max_events = 1000;

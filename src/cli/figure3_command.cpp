@@ -103,7 +103,7 @@ void add_figure3_command(CLI::App& root, int& status) {
   c.setting("masses", "LIST", "comma list of jack masses in kg", "0.1,1,10,100,1000");
   c.setting("method", "NAME", "method of the curves of record", "event-cvode");
   c.setting("rtol", "R", "its relative tolerance", "1e-10");
-  c.setting("atol", "A", "its absolute tolerance (fraction of each state's scale)", "1e-10");
+  c.setting("atol", "A", "its absolute tolerance (fraction of each state's scale)", "min(1e-10, rtol/100)");
   c.setting("overlay", "NAME", "add the curves of a second method, e.g. borello-fixed");
   c.setting("step_s", "LIST", "the overlay's fixed steps, or its tolerances for an adaptive overlay", "1e-5");
   c.setting("dt_out", "SECONDS", "output grid", "1e-4");

@@ -25,7 +25,7 @@ void add_simulate_command(CLI::App& root, int& status) {
   c.setting("method", "NAME", "friction strategy (methods below)", "borello-fixed");
   c.setting("step_s", "SECONDS", "fixed step of fixed-step methods", "1e-5");
   c.setting("rtol", "R", "relative tolerance of adaptive methods", "1e-8");
-  c.setting("atol", "A", "absolute tolerance of adaptive methods, a fraction of each state's typical size", "1e-10");
+  c.setting("atol", "A", "absolute tolerance of adaptive methods, a fraction of each state's typical size", "min(1e-10, rtol/100)");
   c.setting("max_events", "N", "stop as chattering/Zeno after more than N mode changes within --event-window-s",
             "1000");
   c.setting("event_window_s", "W", "the chattering guard's window of simulated time", "1e-3");

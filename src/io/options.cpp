@@ -136,7 +136,16 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
       throw InputError("simulate: unknown option '" + field + "'; see 'frictionlab simulate --help'");
     }
   }
-  const bool model_given = std::any_of(settings.begin(), settings.end(), [](const auto& s) { return s.first == "model"; });
+  const auto given = [&](const char* option) {
+    return std::any_of(settings.begin(), settings.end(), [&](const auto& s) { return s.first == option; });
+  };
+  // Without --atol the absolute tolerance follows --rtol: a hundredth of it,
+  // at most the 1e-10 of the defaults, so that a tighter rtol alone buys
+  // accuracy (a fixed 1e-10 stopped event-ida near 6e-10 m at any rtol on
+  // holding under load) while the default and looser runs keep theirs
+  // (docs/decisions.md, "What --rtol alone tightens").
+  if (!given("atol")) spec.settings.atol = default_atol_fraction(spec.settings.rtol);
+  const bool model_given = given("model");
   if (spec.system == SystemKind::oscillator && model_given && spec.model != JackModel::second_order)
     throw InputError("--model first-order: the oscillator has no first-order model; allowed with --system oscillator: "
                      "second-order");
@@ -309,6 +318,9 @@ Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptio
     else if (name == "dt_out") spec.dt_out_s = parse_number(option, value);
     else if (name != "config") throw InputError("figure3: unknown option '" + option + "'; see 'frictionlab figure3 --help'");
   }
+  // Without --atol the absolute tolerance follows --rtol, as in simulate.
+  if (std::none_of(settings.begin(), settings.end(), [](const auto& s) { return s.first == "atol"; }))
+    spec.settings.atol = default_atol_fraction(spec.settings.rtol);
   for (const auto& [name, value] : parameters) set_parameter(base, name, value);
   spec.parameters = base.actuator;
   validate(spec.parameters);

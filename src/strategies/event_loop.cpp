@@ -299,16 +299,37 @@ RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const
     // by CVODE at rtol 1e-8 to 1e-10). So every directed guard is also read at
     // the step's midpoint; one quiet at both ends but firing there fires at the
     // first instant it does, located by bisection as an armed guard is.
+    //
+    // A guard that touches its firing side for a small part of a step can be
+    // quiet at the midpoint too (a break-away that grazes FSJ: the chirp's,
+    // above by 0.026 N for 86 us, missed by ARKODE's millisecond steps at
+    // rtol 1e-6 and 1e-8). Where the three readings of a guard curve towards
+    // its firing side, the parabola through them peaks inside the step, and
+    // the guard is read there too: a smooth peak shorter than the step is
+    // found where the step is short against the guard's own time scale.
     if (fired < 0 && stop != Integrator::Stop::root && any_directed) {
       if (end_read) g_end = g;
       else true_guards(t_step, integrator->state(), g_end);
-      const double mid = 0.5 * (t_previous + t_step);
+      const double half = 0.5 * (t_step - t_previous), mid = t_previous + half;
       integrator->interpolate(mid, y_probe.data());
       true_guards(mid, y_probe.data(), g_mid);
       for (std::size_t k = 0; k < g_mid.size(); ++k) {
         const int d = directions[k];
-        if (d == 0 || integrated.armed(k) || sgn(g_mid[k]) != d || sgn(g_start[k]) == d || sgn(g_end[k]) == d) continue;
-        fire_first_crossing(k, t_previous, mid);
+        if (d == 0 || integrated.armed(k) || sgn(g_start[k]) == d || sgn(g_end[k]) == d) continue;
+        if (sgn(g_mid[k]) == d) {
+          fire_first_crossing(k, t_previous, mid);
+          continue;
+        }
+        // d g towards firing, at t = mid + u half, u = -1, 0, 1: a u^2 + b u + c.
+        const double a = 0.5 * d * (g_start[k] + g_end[k]) - d * g_mid[k], b = 0.5 * d * (g_end[k] - g_start[k]);
+        if (!(a < 0.0)) continue;
+        const double u = -b / (2.0 * a);
+        if (!(std::abs(u) < 1.0)) continue;
+        const double peak = mid + u * half;
+        if (!(peak > t_previous && peak < t_step)) continue;
+        integrator->interpolate(peak, y_probe.data());
+        true_guards(peak, y_probe.data(), g_probe);
+        if (sgn(g_probe[k]) == d) fire_first_crossing(k, t_previous, peak);
       }
       if (fired >= 0) integrator->interpolate(t_event, y_event.data());
       g_start = g_end;
