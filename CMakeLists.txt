@@ -185,14 +185,17 @@ endif()
 
 # libFuzzer targets (clang only; configure a separate build with
 # CXX=clang++ -DFRICTIONLAB_FUZZ=ON): a run's options, parameters and config
-# files; parameter sets at the edges of their ranges through every method.
+# files; parameter sets at the edges of their ranges through every method; the
+# files read back from disk (a sweep journal to resume, a command table).
 option(FRICTIONLAB_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 if(FRICTIONLAB_FUZZ)
   target_compile_options(frictionlab PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  foreach(target fuzz_run_options fuzz_parameter_edges)
+  foreach(target fuzz_run_options fuzz_parameter_edges fuzz_resume_inputs)
     add_executable(${target} fuzz/${target}.cpp)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${target} PRIVATE frictionlab)
   endforeach()
+  # The journal is the harness's own file format (src/harness/sweep_journal.hpp).
+  target_include_directories(fuzz_resume_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/harness)
 endif()

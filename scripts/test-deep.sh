@@ -15,17 +15,20 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
 
 # Bounded libFuzzer runs (clang, ASan + UBSan), 30 s each: a run's options,
-# parameters and config files from fuzz/corpus, and parameter sets at the edges
-# of their ranges through every method from fuzz/corpus_parameter_edges. Any
+# parameters and config files from fuzz/corpus, parameter sets at the edges of
+# their ranges through every method from fuzz/corpus_parameter_edges, and the
+# files read back (a sweep journal to resume, a command table) from
+# fuzz/corpus_resume_inputs. Any
 # crash, sanitizer report or unexpected exception fails the test, and the input
 # that caused it is kept in build-fuzz/.
-echo "test-deep: 2 x 30 s of libFuzzer (run options and config files; parameter edges through every method)"
+echo "test-deep: 3 x 30 s of libFuzzer (run options and config files; parameter edges through every method; journals and tables)"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRICTIONLAB_FUZZ=ON \
   -DFRICTIONLAB_BUILD_TESTS=OFF -DFRICTIONLAB_BUILD_BENCH=OFF -DFRICTIONLAB_BUILD_PYTHON=OFF >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target fuzz_run_options fuzz_parameter_edges >/dev/null
+cmake --build build-fuzz -j "$(nproc)" --target fuzz_run_options fuzz_parameter_edges fuzz_resume_inputs >/dev/null
 fuzz_work=$(mktemp -d)
 trap 'rm -rf "$fuzz_work"' EXIT
-for target in fuzz_run_options:fuzz/corpus fuzz_parameter_edges:fuzz/corpus_parameter_edges; do
+for target in fuzz_run_options:fuzz/corpus fuzz_parameter_edges:fuzz/corpus_parameter_edges \
+    fuzz_resume_inputs:fuzz/corpus_resume_inputs; do
   name=${target%%:*}
   corpus=${target#*:}
   mkdir -p "$fuzz_work/$name"

@@ -39,6 +39,12 @@ target_compile_definitions(frictionlab_tests PRIVATE
 add_dependencies(frictionlab_tests frictionlab_cli)
 gtest_discover_tests(frictionlab_tests DISCOVERY_TIMEOUT 60)
 
+# The reference runs (51 simulate runs over every method, system, model and
+# scenario) against their stored outcomes, at round-off; a change meant to
+# move them refreshes tests/reference_runs/expected.json (its check.py says how).
+add_test(NAME reference_runs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_runs/check.py $<TARGET_FILE:frictionlab_cli>)
+
 # Every notebook runs headless; a failing cell fails the test. figure3 and
 # scenarios compute through the Python module (below); work_precision reads a
 # sweep the program writes, as a study's would.
