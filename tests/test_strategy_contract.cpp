@@ -1,6 +1,7 @@
 // Every strategy of the project meets the same physics. A new strategy adds one
 // line to kStrategies, with the accuracy setting it is tested at and the event
 // time accuracy it promises there.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -161,3 +162,16 @@ TEST_P(EveryStrategy, ACommandBeyondTheStrokeBreaksAwayThenSticksAtTheStop) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, EveryStrategy, ::testing::ValuesIn(kStrategies), case_name);
+
+// The contract covers every registered method that sticks (the smooth laws
+// never do, and have their own tests): a method added to the registry must
+// be added to kStrategies with its bounds, or this fails naming it.
+TEST(EveryStrategy, CoversEveryRegisteredMethodThatSticks) {
+  for (const MethodInfo& m : methods()) {
+    if (m.family == MethodFamily::smooth) continue;
+    const bool covered = std::any_of(std::begin(kStrategies), std::end(kStrategies),
+                                     [&](const StrategyCase& c) { return c.method == m.name; });
+    EXPECT_TRUE(covered) << m.name << " is registered but not in the strategy contract's cases";
+  }
+}
+

@@ -16,6 +16,7 @@ namespace frictionlab {
 
 enum class SystemKind { actuator, oscillator };
 SystemKind parse_system_kind(const std::string& text);
+const char* system_name(SystemKind system);  // "actuator", "oscillator"
 
 struct RunSpec {
   SystemKind system = SystemKind::actuator;

@@ -23,6 +23,34 @@
 
 namespace frictionlab::cli {
 
+// A default as --help shows it: the shorter of "%g" and a bare exponent form
+// ("1e-5" rather than "1e-05" or "0.00001"), so defaults read from the structs
+// look as a person writes them.
+inline std::string help_number(double value) {
+  std::ostringstream plain;
+  plain << value;
+  std::ostringstream scientific;
+  scientific.precision(6);
+  scientific << std::scientific << value;
+  std::string s = scientific.str();  // d.dddddde[+-]xx
+  const std::size_t e = s.find('e');
+  std::string mantissa = s.substr(0, e), exponent = s.substr(e + 1);
+  while (mantissa.find('.') != std::string::npos && (mantissa.back() == '0' || mantissa.back() == '.'))
+    mantissa.pop_back();
+  const bool negative = exponent[0] == '-';
+  exponent.erase(0, 1);
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  const std::string bare = mantissa + "e" + (negative ? "-" : "") + exponent;
+  return bare.size() < plain.str().size() ? bare : plain.str();
+}
+
+inline std::string help_list(const std::vector<double>& values) {
+  std::string text;
+  for (double v : values) text += (text.empty() ? "" : ",") + help_number(v);
+  return text;
+}
+
+
 // The known option nearest to a misspelt one ("" when none is near).
 inline std::string nearest_option(const std::string& given, const std::vector<std::string>& known) {
   auto distance = [](const std::string& a, const std::string& b) {

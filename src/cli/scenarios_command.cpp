@@ -53,10 +53,11 @@ void add_scenarios_command(CLI::App& root, int& status) {
   c.setting("scenarios", "LIST", "the scenarios (below)", "all");
   c.setting("methods", "LIST", "the methods (see 'simulate --help')", "all");
   c.setting("model", "second-order|first-order", "the jack model", "second-order");
-  c.setting("step_s", "SECONDS", "fixed step of fixed-step methods", "1e-5");
-  c.setting("rtol", "R", "relative tolerance of adaptive methods", "1e-8");
+  const StrategySettings defaults;
+  c.setting("step_s", "SECONDS", "fixed step of fixed-step methods", help_number(defaults.step_s));
+  c.setting("rtol", "R", "relative tolerance of adaptive methods", help_number(defaults.rtol));
   c.setting("atol", "A", "absolute tolerance of adaptive methods, a fraction of each state's typical size", "min(1e-10, rtol/100)");
-  c.setting("dt_out", "SECONDS", "output grid", "1e-4");
+  c.setting("dt_out", "SECONDS", "output grid", help_number(ScenarioRunsSpec{}.dt_out_s));
   c.setting("config", "FILE.toml", "parameters of the base, before the scenarios");
   c.parameter_assignments("override a parameter in every scenario (repeatable)");
   c.app().footer("\n" + scenarios_help());

@@ -20,20 +20,29 @@ void add_simulate_command(CLI::App& root, int& status) {
       "Runs one simulation on the built-in defaults (docs/model.md), changed by --scenario, --config and --set "
       "(in that order), and writes its trajectory (CSV) and summary (JSON).");
   Command& c = *command;
-  c.setting("system", "actuator|oscillator", "the system", "actuator");
-  c.setting("model", "second-order|first-order", "actuator jack model", "second-order");
-  c.setting("method", "NAME", "friction strategy (methods below)", "borello-fixed");
-  c.setting("step_s", "SECONDS", "fixed step of fixed-step methods", "1e-5");
-  c.setting("rtol", "R", "relative tolerance of adaptive methods", "1e-8");
-  c.setting("atol", "A", "absolute tolerance of adaptive methods, a fraction of each state's typical size", "min(1e-10, rtol/100)");
+  // The defaults shown are the structs' own.
+  const RunSpec defaults;
+  const StrategySettings& d = defaults.settings;
+  c.setting("system", "actuator|oscillator", "the system", system_name(defaults.system));
+  c.setting("model", "second-order|first-order", "actuator jack model", to_string(defaults.model));
+  c.setting("method", "NAME", "friction strategy (methods below)", defaults.method);
+  c.setting("step_s", "SECONDS", "fixed step of fixed-step methods", help_number(d.step_s));
+  c.setting("rtol", "R", "relative tolerance of adaptive methods", help_number(d.rtol));
+  c.setting("atol", "A", "absolute tolerance of adaptive methods, a fraction of each state's typical size",
+            "min(1e-10, rtol/100)");
   c.setting("max_events", "N", "stop as chattering/Zeno after more than N mode changes within --event-window-s",
-            "1000");
-  c.setting("event_window_s", "W", "the chattering guard's window of simulated time", "1e-3");
-  c.setting("max_steps", "N", "adaptive methods: internal steps allowed between two outputs or events", "200000");
-  c.setting("dt_out", "SECONDS", "output grid spacing (0 = every step); the grid always includes t_end_s", "1e-4");
+            std::to_string(d.max_events));
+  c.setting("event_window_s", "W", "the chattering guard's window of simulated time", help_number(d.event_window_s));
+  c.setting("max_steps", "N", "adaptive methods: internal steps allowed between two outputs or events",
+            std::to_string(d.max_steps));
+  c.setting("dt_out", "SECONDS", "output grid spacing (0 = every step); the grid always includes t_end_s",
+            help_number(defaults.dt_out_s));
   c.setting("scenario", "NAME", "actuator inputs from a named scenario (below), applied first");
-  c.setting("max_output_rows", "N", "refuse a run whose output grid has more rows (about 150 bytes each)", "1e7");
-  c.setting("max_work_steps", "N", "steps over the run: a fixed-step run needing more is refused, an adaptive one taking more stops", "1e9");
+  c.setting("max_output_rows", "N", "refuse a run whose output grid has more rows (about 150 bytes each)",
+            help_number(defaults.max_output_rows));
+  c.setting("max_work_steps", "N",
+            "steps over the run: a fixed-step run needing more is refused, an adaptive one taking more stops",
+            help_number(d.max_work_steps));
   c.setting("config", "FILE", "TOML file of NAME = VALUE lines, applied before --set");
   auto dq = std::make_shared<bool>(false);
   c.flag("--dq-jacobian", *dq, "event-ida: difference-quotient Jacobian instead of the analytic one");

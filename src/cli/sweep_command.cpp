@@ -129,20 +129,39 @@ void add_sweep_command(CLI::App& root, int& status) {
       "stiffness x accuracy ladder, each run against a cached event-driven reference. Writes one CSV row per case "
       "that applies and a JSON with the environment and the combinations that do not apply.");
   Command& c = *command;
+  // The defaults shown are the config's and the registry's own.
+  const SweepConfig defaults;
+  // The ladder most methods of the knob climb; the others named with theirs.
+  auto ladders_of_knob = [&](const std::string& knob) {
+    std::vector<std::pair<std::string, std::string>> ladders;  // ladder, its methods
+    for (const MethodInfo& m : methods()) {
+      if (m.accuracy.name != knob) continue;
+      const std::string ladder = help_list(m.accuracy.default_ladder);
+      auto found = std::find_if(ladders.begin(), ladders.end(), [&](const auto& l) { return l.first == ladder; });
+      if (found == ladders.end()) ladders.emplace_back(ladder, m.name);
+      else found->second += ", " + m.name;
+    }
+    std::string others;
+    for (std::size_t i = 1; i < ladders.size(); ++i) others += "; " + ladders[i].second + ": " + ladders[i].first;
+    return std::pair<std::string, std::string>{ladders.empty() ? "" : ladders[0].first, others};
+  };
+  const auto steps = ladders_of_knob("step_s"), rtols = ladders_of_knob("rtol");
   c.setting("config", "FILE.toml", "select subsets and pin parameters (see docs/results.md)");
   c.setting("systems", "LIST", "actuator,oscillator", "actuator,oscillator");
   c.setting("scenarios", "LIST", "the actuator's named scenarios (see 'simulate --help')", "all");
   c.setting("models", "LIST", "second-order,first-order", "second-order,first-order");
   c.setting("methods", "LIST", "any of the methods below", "all");
-  c.setting("masses", "LIST", "kg", "1e-3,1e-2,0.1,1,10,100,1000,1e4");
-  c.setting("bulk_moduli", "LIST", "Pa, inf = incompressible", "1e8,1e9,1e10,1e11,inf");
-  c.setting("steps", "LIST", "fixed-step ladder, s", "1e-4,3e-5,1e-5,3e-6,1e-6,3e-7,1e-7,3e-8");
-  c.setting("rtols", "LIST", "adaptive ladder", "1e-3,1e-4,...,1e-10");
-  c.setting("repeats", "N", "wall time is the median of up to N runs", "3");
-  c.setting("repeat_budget_s", "SECONDS", "a case stops repeating once its runs took this long", "0.05");
+  c.setting("masses", "LIST", "kg", help_list(defaults.masses_kg));
+  c.setting("bulk_moduli", "LIST", "Pa, inf = incompressible", help_list(defaults.bulk_moduli_Pa));
+  c.setting("steps", "LIST", "fixed-step ladder, s" + steps.second, steps.first);
+  c.setting("rtols", "LIST", "adaptive ladder" + rtols.second, rtols.first);
+  c.setting("repeats", "N", "wall time is the median of up to N runs", std::to_string(defaults.repeats));
+  c.setting("repeat_budget_s", "SECONDS", "a case stops repeating once its runs took this long",
+            help_number(defaults.repeat_budget_s));
   c.setting("jobs", "N", "parallel cases", "the machine's cores");
   c.setting("cache", "DIR", "reference cache folder (default: none, in memory)");
-  c.setting("max_work_steps", "N", "refuse a fixed-step rung needing more steps on any case", "1e9");
+  c.setting("max_work_steps", "N", "refuse a fixed-step rung needing more steps on any case",
+            help_number(defaults.max_work_steps));
   c.parameter_assignments("pin a parameter of either system (repeatable)");
   auto out_path = std::make_shared<std::string>("results/sweep.csv");
   c.text("--out", *out_path, "FILE.csv", "FILE.json is written beside it")->default_str("results/sweep.csv");

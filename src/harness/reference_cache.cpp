@@ -53,7 +53,7 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 
 std::string ReferenceCache::key_of(const RunSpec& spec) const {
   nlohmann::json key = {{"version", kVersion},
-                        {"system", spec.system == SystemKind::actuator ? "actuator" : "oscillator"},
+                        {"system", system_name(spec.system)},
                         {"model", to_string(spec.model)},
                         {"parameters", parameters_json(spec)},
                         {"dt_out_s", spec.dt_out_s},

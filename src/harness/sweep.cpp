@@ -84,8 +84,6 @@ const char* to_string(RunStatus status) {
 
 namespace {
 
-const char* system_name(SystemKind system) { return system == SystemKind::actuator ? "actuator" : "oscillator"; }
-
 // Every combination of a method's own parameter values: {{name, value}, ...}.
 std::vector<std::map<std::string, double>> parameter_grid(const SweepConfig& config, const MethodInfo& method) {
   std::vector<std::map<std::string, double>> grid{{}};
@@ -497,7 +495,7 @@ nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) 
     scenarios.push_back({{"name", name}, {"settings", settings}});
   }
   json systems = json::array(), models = json::array();
-  for (auto s : config.systems) systems.push_back(s == SystemKind::actuator ? "actuator" : "oscillator");
+  for (auto s : config.systems) systems.push_back(system_name(s));
   for (auto m : config.models) models.push_back(to_string(m));
   RunSpec pins;
   pins.actuator = config.actuator;

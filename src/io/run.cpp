@@ -17,6 +17,8 @@ SystemKind parse_system_kind(const std::string& text) {
   throw InputError("--system: '" + text + "' is unknown; allowed: actuator, oscillator");
 }
 
+const char* system_name(SystemKind system) { return system == SystemKind::actuator ? "actuator" : "oscillator"; }
+
 void set_parameter(RunSpec& spec, const std::string& name, const std::string& text) {
   if (spec.system == SystemKind::actuator)
     set_parameter(spec.actuator, name, text);
