@@ -28,55 +28,73 @@ find_package(tomlplusplus REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(CLI11 2 REQUIRED CONFIG)  # the command line's parser (libcli11-dev)
 
-# The library: the model, the friction strategies, the solvers and the I/O. Every
-# method is one file in src/strategies/ (picked up here) plus its registry entry.
-file(GLOB strategy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/strategies/*.cpp)
-add_library(frictionlab
-  src/model/parameter_table.cpp
-  src/model/actuator.cpp
-  src/model/inputs.cpp
-  src/model/scenarios.cpp
-  src/model/tracking.cpp
-  src/model/oscillator.cpp
-  src/model/observer.cpp
-  src/model/linearisation.cpp
-  src/model/system.cpp
-  src/model/actuator_dae.cpp
-  src/solvers/sundials_support.cpp
-  src/solvers/cvode_integrator.cpp
-  src/solvers/nordsieck_history.cpp
-  src/solvers/ida_integrator.cpp
-  src/solvers/ida_history.cpp
-  src/solvers/arkode_integrator.cpp
-  ${strategy_sources}
-  src/io/atomic_file.cpp
-  src/io/trajectory_csv.cpp
-  src/io/config.cpp
-  src/io/run.cpp
-  src/io/options.cpp
-  src/io/progress.cpp
-  src/harness/figure3.cpp
-  src/harness/sweep.cpp
-  src/harness/scenario_runs.cpp
-  src/harness/sweep_metrics.cpp
-  src/harness/sweep_config.cpp
-  src/harness/sweep_journal.cpp
-  src/harness/reference_cache.cpp
-  src/harness/environment.cpp
-)
+# The library, in layers (docs/architecture.md), lowest first. Each layer is
+# an object library that sees the public headers, its own folder and the
+# folders of the layers below it that it uses, and nothing above: an upward
+# include of a private header does not compile, and tests/check_layers.py
+# checks every include, the public headers' included. src/support is
+# header-only. Every method is one file in src/strategies/ (picked up here)
+# plus its registry entry.
+set(frictionlab_layers)
+function(frictionlab_layer layer)
+  cmake_parse_arguments(L "" "" "USES;SOURCES" ${ARGN})
+  add_library(frictionlab_${layer} OBJECT ${L_SOURCES})
+  target_include_directories(frictionlab_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer})
+  foreach(lower IN LISTS L_USES)
+    target_include_directories(frictionlab_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/${lower})
+  endforeach()
+  set_target_properties(frictionlab_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(frictionlab_${layer} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(frictionlab_${layer} PRIVATE Threads::Threads Eigen3::Eigen)
+  set(frictionlab_layers ${frictionlab_layers} frictionlab_${layer} PARENT_SCOPE)
+endfunction()
+find_package(Threads REQUIRED)
+
+frictionlab_layer(model USES support SOURCES
+  src/model/parameter_table.cpp src/model/actuator.cpp src/model/inputs.cpp src/model/scenarios.cpp
+  src/model/tracking.cpp src/model/oscillator.cpp src/model/observer.cpp src/model/linearisation.cpp
+  src/model/system.cpp src/model/actuator_dae.cpp)
+# The integrators know nothing of friction: SUNDIALS and their own interface.
+frictionlab_layer(solvers USES support SOURCES
+  src/solvers/sundials_support.cpp src/solvers/cvode_integrator.cpp src/solvers/nordsieck_history.cpp
+  src/solvers/ida_integrator.cpp src/solvers/ida_history.cpp src/solvers/arkode_integrator.cpp)
+target_link_libraries(frictionlab_solvers PRIVATE SUNDIALS::cvode SUNDIALS::ida SUNDIALS::arkode
+  SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 # CVODE's interpolant is formed there with the operations CVodeGetDky uses, to
 # the bit: no fused multiply-adds, whatever -march a user builds with.
 set_source_files_properties(src/solvers/nordsieck_history.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_compile_definitions(frictionlab PRIVATE FRICTIONLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-find_package(Threads REQUIRED)
+file(GLOB strategy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/strategies/*.cpp)
+frictionlab_layer(strategies USES support solvers SOURCES ${strategy_sources})
+# Outputs written whole or not at all.
+frictionlab_layer(files USES support SOURCES src/files/atomic_file.cpp)
+# What a run is: a system and a strategy from a RunSpec, executed.
+frictionlab_layer(run USES support SOURCES src/run/run.cpp src/run/parameters_json.cpp)
+target_link_libraries(frictionlab_run PRIVATE nlohmann_json::nlohmann_json)
+# The studies: Figure 3, the sweep (its journal and reference cache), the scenarios.
+frictionlab_layer(harness USES support files run SOURCES
+  src/harness/figure3.cpp src/harness/sweep.cpp src/harness/scenario_runs.cpp src/harness/sweep_metrics.cpp
+  src/harness/sweep_config.cpp src/harness/sweep_journal.cpp src/harness/reference_cache.cpp)
+target_link_libraries(frictionlab_harness PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+# Options, config files, the files written (CSV, JSON, atomically), progress.
+frictionlab_layer(io USES support files run SOURCES
+  src/io/trajectory_csv.cpp src/io/config.cpp src/io/options.cpp src/io/progress.cpp
+  src/io/streaming_run.cpp src/io/summaries.cpp src/io/study_json.cpp src/io/environment.cpp)
+target_link_libraries(frictionlab_io PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+  SUNDIALS::cvode)
+target_compile_definitions(frictionlab_io PRIVATE FRICTIONLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+set(frictionlab_objects)
+foreach(layer IN LISTS frictionlab_layers)
+  list(APPEND frictionlab_objects $<TARGET_OBJECTS:${layer}>)
+endforeach()
+add_library(frictionlab ${frictionlab_objects})
 target_link_libraries(frictionlab PUBLIC Threads::Threads)
 target_include_directories(frictionlab
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/solvers ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Position-independent, so that the Python module (a shared object) can link it.
 set_target_properties(frictionlab PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(frictionlab::frictionlab ALIAS frictionlab)
-target_compile_options(frictionlab PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(frictionlab
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
@@ -92,7 +110,8 @@ target_compile_definitions(frictionlab_cli PRIVATE
 set_target_properties(frictionlab_cli PROPERTIES OUTPUT_NAME frictionlab)
 target_compile_options(frictionlab_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(frictionlab_cli PRIVATE frictionlab CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(frictionlab_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(frictionlab_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${CMAKE_CURRENT_SOURCE_DIR}/src/io
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/run ${CMAKE_CURRENT_SOURCE_DIR}/src/parallel)
 
 # The sweep over the ranks of an MPI job (Debian's Open MPI: libopenmpi-dev),
 # on whenever an MPI library is found; without one the program is the same
@@ -108,7 +127,8 @@ if(FRICTIONLAB_MPI)
 endif()
 if(FRICTIONLAB_WITH_MPI)
   add_library(frictionlab_mpi STATIC src/parallel/mpi_session.cpp src/parallel/mpi_sweep.cpp src/parallel/in_flight.cpp)
-  target_include_directories(frictionlab_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(frictionlab_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/parallel
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/harness ${CMAKE_CURRENT_SOURCE_DIR}/src/run ${CMAKE_CURRENT_SOURCE_DIR}/src/support)
   target_compile_options(frictionlab_mpi PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(frictionlab_mpi PUBLIC frictionlab MPI::MPI_CXX)
   target_link_libraries(frictionlab_cli PRIVATE frictionlab_mpi)
@@ -163,7 +183,8 @@ if(FRICTIONLAB_BUILD_PYTHON AND NOT FRICTIONLAB_SANITIZE)
     set_target_properties(frictionlab_python PROPERTIES OUTPUT_NAME _frictionlab
       LIBRARY_OUTPUT_DIRECTORY ${frictionlab_python_dir})
     target_link_libraries(frictionlab_python PRIVATE frictionlab nlohmann_json::nlohmann_json)
-    target_include_directories(frictionlab_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_include_directories(frictionlab_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io
+      ${CMAKE_CURRENT_SOURCE_DIR}/src/run)
     configure_file(python/frictionlab/__init__.py ${frictionlab_python_dir}/__init__.py COPYONLY)
     # Where Debian's python3 finds it under the prefix.
     set(frictionlab_python_install lib/python3/dist-packages/frictionlab)
@@ -189,7 +210,9 @@ endif()
 # files read back from disk (a sweep journal to resume, a command table).
 option(FRICTIONLAB_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 if(FRICTIONLAB_FUZZ)
-  target_compile_options(frictionlab PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  foreach(layer IN LISTS frictionlab_layers)
+    target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
   foreach(target fuzz_run_options fuzz_parameter_edges fuzz_resume_inputs)
     add_executable(${target} fuzz/${target}.cpp)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -197,5 +220,6 @@ if(FRICTIONLAB_FUZZ)
     target_link_libraries(${target} PRIVATE frictionlab)
   endforeach()
   # The journal is the harness's own file format (src/harness/sweep_journal.hpp).
-  target_include_directories(fuzz_resume_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/harness)
+  target_include_directories(fuzz_resume_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/harness
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/run)
 endif()

@@ -30,7 +30,8 @@ add_executable(frictionlab_tests
 # The integrator-layer and journal tests reach the private seams (src/strategies,
 # src/solvers, src/harness).
 target_include_directories(frictionlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/src/strategies ${PROJECT_SOURCE_DIR}/src/solvers ${PROJECT_SOURCE_DIR}/src/harness)
+  ${PROJECT_SOURCE_DIR}/src/strategies ${PROJECT_SOURCE_DIR}/src/solvers ${PROJECT_SOURCE_DIR}/src/harness
+  ${PROJECT_SOURCE_DIR}/src/run ${PROJECT_SOURCE_DIR}/src/support)
 target_link_libraries(frictionlab_tests PRIVATE frictionlab GTest::gtest_main nlohmann_json::nlohmann_json
   SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 target_compile_definitions(frictionlab_tests PRIVATE
@@ -38,6 +39,9 @@ target_compile_definitions(frictionlab_tests PRIVATE
   FRICTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(frictionlab_tests frictionlab_cli)
 gtest_discover_tests(frictionlab_tests DISCOVERY_TIMEOUT 60)
+
+# No file includes from a layer above its own (docs/architecture.md).
+add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
 
 # The reference runs (51 simulate runs over every method, system, model and
 # scenario) against their stored outcomes, at round-off; a change meant to

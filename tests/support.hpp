@@ -109,6 +109,22 @@ inline double max_position_difference(const FrictionSystem& /*system*/, const Tr
   return worst;
 }
 
+// Without friction (and c = 0, a still belt) the oscillator is x0 cos(w t)
+// whatever the method; the run's largest position error against it.
+inline OscillatorParameters frictionless_oscillator() {
+  OscillatorParameters p;
+  p.static_friction_N = 0.0;
+  p.dynamic_friction_N = 0.0;
+  return p;
+}
+inline double error_against_free_oscillation(const OscillatorParameters& p, const TrajectoryRecorder& trajectory) {
+  const double omega = std::sqrt(p.stiffness_N_per_m / p.mass_kg);
+  double worst = 0.0;
+  for (const auto& row : trajectory.rows)
+    worst = std::max(worst, std::abs(row.state[0] - p.initial_position_m * std::cos(omega * row.t_s)));
+  return worst;
+}
+
 // c = 0, still belt, released from rest at x0 with k|x0| > FS: each half-cycle
 // is a cosine about +-FD/k, the amplitude falls by 2 FD/k per half-cycle at the
 // unchanged half-period pi sqrt(m/k); motion stops at the first turning point

@@ -20,6 +20,8 @@
 
 using namespace frictionlab;
 using frictionlab::testing::max_position_difference;
+using frictionlab::testing::error_against_free_oscillation;
+using frictionlab::testing::frictionless_oscillator;
 using frictionlab::testing::run;
 
 namespace {
@@ -93,19 +95,12 @@ class Converges : public ::testing::TestWithParam<std::string> {};
 // x0 cos(w t), whatever its law or band; the velocity zeros still restart
 // the event-driven ones twice a period.
 TEST_P(Converges, OnTheFrictionlessOscillatorsClosedForm) {
-  OscillatorParameters p;
-  p.static_friction_N = 0.0;
-  p.dynamic_friction_N = 0.0;
+  const OscillatorParameters p = frictionless_oscillator();
   const Oscillator oscillator(p);
-  const double omega = std::sqrt(p.stiffness_N_per_m / p.mass_kg);
   std::vector<double> errors;
-  for (double rtol : kLadder) {
-    const auto r = run(*make_strategy(GetParam(), at(rtol)), oscillator, 1e-4);
-    double worst = 0.0;
-    for (const auto& row : r.trajectory.rows)
-      worst = std::max(worst, std::abs(row.state[0] - p.initial_position_m * std::cos(omega * row.t_s)));
-    errors.push_back(worst);
-  }
+  for (double rtol : kLadder)
+    errors.push_back(
+        error_against_free_oscillation(p, run(*make_strategy(GetParam(), at(rtol)), oscillator, 1e-4).trajectory));
   expect_converges(GetParam() + " on the frictionless oscillator", errors, kOscillatorFloor_m);
   EXPECT_LT(errors.back(), 1e-8) << GetParam();
 }

@@ -86,22 +86,15 @@ INSTANTIATE_TEST_SUITE_P(Figure3Masses, SolversAgree, ::testing::Values(0.1, 1.0
 // after every event (docs/decisions.md, "ARKODE's Newton iteration and dense
 // output"). Each hundredfold tightening must now buy at least a tenfold gain.
 TEST(EventDriven, EveryEventDrivenSolverConvergesOnTheFrictionlessOscillator) {
-  OscillatorParameters p;
-  p.static_friction_N = 0.0;
-  p.dynamic_friction_N = 0.0;
+  const OscillatorParameters p = frictionless_oscillator();
   const Oscillator oscillator(p);
-  const double omega = std::sqrt(p.stiffness_N_per_m / p.mass_kg);
   for (const char* method : {"event-cvode", "event-ida", "event-arkode"}) {
     std::vector<double> errors;
     for (double rtol : {1e-6, 1e-8, 1e-10}) {
       StrategySettings s;
       s.rtol = rtol;
       s.atol = 1e-14;  // the error is rtol's alone
-      const auto r = run(*make_strategy(method, s), oscillator, 1e-4);
-      double worst = 0.0;
-      for (const auto& row : r.trajectory.rows)
-        worst = std::max(worst, std::abs(row.state[0] - p.initial_position_m * std::cos(omega * row.t_s)));
-      errors.push_back(worst);
+      errors.push_back(error_against_free_oscillation(p, run(*make_strategy(method, s), oscillator, 1e-4).trajectory));
     }
     EXPECT_LT(errors[1], 0.1 * errors[0]) << method << ": " << errors[0] << " -> " << errors[1];
     EXPECT_LT(errors[2], 0.1 * errors[1]) << method << ": " << errors[1] << " -> " << errors[2];

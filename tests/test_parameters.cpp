@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "frictionlab/actuator.hpp"
+#include "frictionlab/options.hpp"
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/run.hpp"
 #include "support.hpp"

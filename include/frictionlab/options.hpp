@@ -55,4 +55,7 @@ ScenarioRunsSpec scenario_runs_from_options(const RunOptions& settings, const Ru
 // "a,b,,c" -> {"a", "b", "c"}.
 std::vector<std::string> split_list(const std::string& text);
 
+// Applies a TOML config file's NAME = VALUE lines to the spec's system.
+void apply_config_file(RunSpec& spec, const std::string& path);
+
 }  // namespace frictionlab

@@ -34,7 +34,6 @@ struct RunSpec {
 
 // Applies NAME=VALUE to the parameter set of the chosen system.
 void set_parameter(RunSpec& spec, const std::string& name, const std::string& text);
-void apply_config_file(RunSpec& spec, const std::string& path);
 
 std::unique_ptr<FrictionSystem> make_system(const RunSpec& spec);  // validates
 
@@ -46,11 +45,6 @@ struct RunOutcome {
 
 // Every sample in memory (outcome.trajectory): for tests, the sweep, Python.
 RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy);
-// Each sample written to csv as the strategy delivers it (or dropped when csv
-// is null), so memory does not grow with the run; outcome.trajectory keeps the
-// events and the layout only.
-RunOutcome execute_streaming(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy,
-                             std::ostream* csv);
 // Throws InputError when the output grid would exceed spec.max_output_rows.
 void check_output_size(const RunSpec& spec, double t_end_s);
 

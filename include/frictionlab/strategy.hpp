@@ -14,23 +14,12 @@
 #include <vector>
 
 #include "frictionlab/observer.hpp"
+#include "frictionlab/solver_stats.hpp"
 #include "frictionlab/system.hpp"
 
 namespace frictionlab {
 
 // Solver counters. Fields a strategy has no use for stay 0.
-struct SolverStats {
-  long steps = 0;
-  long rhs_evals = 0;            // full derivative evaluations, those for Jacobians included
-  long rhs_evals_jacobian = 0;   // of which spent on finite-difference Jacobians
-  long jacobian_evals = 0;
-  long nonlinear_iterations = 0;
-  long root_evals = 0;
-  long error_test_failures = 0;
-  long restarts = 0;
-  long events = 0;
-};
-
 struct RunResult {
   SolverStats stats;
   std::vector<std::string> warnings;

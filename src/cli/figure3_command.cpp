@@ -16,7 +16,7 @@
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/progress.hpp"
 #include "frictionlab/solver_error.hpp"
-#include "io/summaries.hpp"
+#include "summaries.hpp"
 
 namespace frictionlab::cli {
 namespace {

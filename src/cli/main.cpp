@@ -13,7 +13,7 @@
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
 #ifdef FRICTIONLAB_WITH_MPI
-#include "parallel/mpi_session.hpp"
+#include "mpi_session.hpp"
 #endif
 
 namespace {

@@ -8,7 +8,7 @@
 #include "frictionlab/parameter_table.hpp"
 #include "frictionlab/progress.hpp"
 #include "frictionlab/scenario_runs.hpp"
-#include "io/summaries.hpp"
+#include "summaries.hpp"
 
 namespace frictionlab::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "frictionlab/run.hpp"
 #include "frictionlab/options.hpp"
 #include "frictionlab/scenarios.hpp"
-#include "io/summaries.hpp"
+#include "summaries.hpp"
 
 namespace frictionlab::cli {
 

@@ -16,10 +16,10 @@
 #include "frictionlab/progress.hpp"
 #include "frictionlab/run.hpp"
 #include "frictionlab/sweep.hpp"
-#include "io/summaries.hpp"
+#include "summaries.hpp"
 #ifdef FRICTIONLAB_WITH_MPI
-#include "parallel/mpi_session.hpp"
-#include "parallel/mpi_sweep.hpp"
+#include "mpi_session.hpp"
+#include "mpi_sweep.hpp"
 #endif
 
 namespace frictionlab::cli {

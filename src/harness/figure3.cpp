@@ -6,8 +6,7 @@
 #include <sstream>
 
 #include "frictionlab/parameter_table.hpp"
-#include "io/csv_number.hpp"
-#include "io/summaries.hpp"
+#include "csv_number.hpp"
 
 namespace frictionlab {
 namespace {
@@ -129,69 +128,5 @@ void write_figure3_traces_csv(std::ostream& out, const std::vector<Figure3Curve>
   }
 }
 
-nlohmann::json figure3_json(const Figure3Spec& spec, const std::vector<Figure3Curve>& curves) {
-  using nlohmann::json;
-  const double command = spec.parameters.command_step_m;
-  const auto& reference = curves.front();  // the first-order curve of record
-  json out_curves = json::array();
-  double total_wall = 0.0;
-  for (const auto& c : curves) {
-    const auto& rows = c.outcome.trajectory.rows;
-    double max_x = -INFINITY, max_diff = 0.0;
-    for (std::size_t row = 0; row < rows.size(); ++row) {
-      max_x = std::max(max_x, position_at(c, row));
-      max_diff = std::max(max_diff, std::abs(position_at(c, row) - position_at(reference, row)));
-    }
-    const std::unique_ptr<FrictionSystem> system = make_system(c.spec);
-    json summary = summary_json(c.spec, *system, c.outcome);
-    const double final_x = summary["final_x_m"].get<double>();
-    json curve = {
-        {"column", c.column},
-        {"overlay", c.overlay},
-        {"model", summary["model"]},
-        {"jack_mass_kg", c.spec.model == JackModel::first_order ? json(nullptr) : json(c.spec.actuator.jack_mass_kg)},
-        {"method", c.spec.method},
-        {"accuracy", accuracy_json(c.spec)},
-        {"final_x_m", final_x},
-        {"final_mode", summary["final_mode"]},
-        {"static_error_m", command - final_x},
-        {"max_x_m", max_x},
-        {"overshoot_m", std::max(0.0, max_x - command)},
-        {"max_difference_from_first_order_m", max_diff},
-        {"events", summary["events"]},
-        {"counters",
-         {{"steps", summary["steps"]},
-          {"rhs_evals", summary["rhs_evals"]},
-          {"rhs_evals_jacobian", summary["rhs_evals_jacobian"]},
-          {"jacobian_evals", summary["jacobian_evals"]},
-          {"nonlinear_iterations", summary["nonlinear_iterations"]},
-          {"root_evals", summary["root_evals"]},
-          {"error_test_failures", summary["error_test_failures"]},
-          {"restarts", summary["restarts"]}}},
-        {"warnings", summary["warnings"]},
-        {"wall_s", c.outcome.wall_s},
-    };
-    total_wall += c.outcome.wall_s;
-    out_curves.push_back(curve);
-  }
-  const StaticErrorBounds bounds = static_error_bounds(spec.parameters);
-  RunSpec base;
-  base.actuator = spec.parameters;
-  return {
-      {"experiment", "figure3"},
-      {"command_step_m", command},
-      {"command_time_s", spec.parameters.command_time_s},
-      {"t_end_s", spec.parameters.t_end_s},
-      {"dt_out_s", spec.dt_out_s},
-      {"static_error_bounds",
-       {{"loop_stiffness_N_per_m", bounds.loop_stiffness_N_per_m},
-        {"creep_error_m", bounds.creep_error_m},
-        {"hold_error_min_m", bounds.hold_error_min_m},
-        {"hold_error_max_m", bounds.hold_error_max_m}}},
-      {"curves", out_curves},
-      {"simulation_wall_s", total_wall},
-      {"parameters", parameters_json(base)},
-  };
-}
 
 }  // namespace frictionlab

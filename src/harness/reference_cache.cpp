@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "frictionlab/io.hpp"
+#include "frictionlab/atomic_file.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
-#include "io/summaries.hpp"
+#include "parameters_json.hpp"
 
 namespace frictionlab {
 

@@ -2,7 +2,6 @@
 
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/sweep.hpp"  // environment_json
-#include "io/summaries.hpp"
 
 namespace frictionlab {
 
@@ -63,31 +62,5 @@ void write_scenarios_csv(std::ostream& out, const std::vector<ScenarioRun>& runs
   }
 }
 
-nlohmann::json scenarios_json(const ScenarioRunsSpec& spec, const std::vector<ScenarioRun>& runs) {
-  using nlohmann::json;
-  json scenarios = json::array();
-  for (const std::string& name : spec.scenarios) {
-    json settings = json::object();
-    const Scenario& s = find_scenario(name);
-    for (const auto& [key, value] : s.settings) settings[key] = value;
-    scenarios.push_back({{"name", name}, {"summary", s.summary}, {"settings", settings}});
-  }
-  json overrides = json::object();
-  for (const auto& [key, value] : spec.overrides) overrides[key] = value;
-  json list = json::array();
-  for (const ScenarioRun& run : runs) {
-    json entry = {{"scenario", run.spec.scenario}, {"method", run.spec.method},
-                  {"status", run.failure.empty() ? "ok" : "solver_failure"}};
-    if (!run.failure.empty()) {
-      entry["failure"] = run.failure;
-    } else {
-      const auto system = make_system(run.spec);
-      entry["summary"] = summary_json(run.spec, *system, run.outcome);
-    }
-    list.push_back(entry);
-  }
-  return {{"environment", environment_json()}, {"model", to_string(spec.model)}, {"scenarios", scenarios},
-          {"overrides", overrides}, {"dt_out_s", spec.dt_out_s}, {"runs", list}};
-}
 
 }  // namespace frictionlab

@@ -17,7 +17,6 @@
 #include "reference_cache.hpp"
 #include "sweep_journal.hpp"
 #include "sweep_work.hpp"
-#include "io/summaries.hpp"
 
 namespace frictionlab {
 namespace {
@@ -464,70 +463,5 @@ void write_sweep_csv_row(std::ostream& out, const SweepRow& r, bool with_rank) {
   rank();
 }
 
-nlohmann::json sweep_json(const SweepConfig& config, const SweepResult& result) {
-  using nlohmann::json;
-  std::map<std::string, long> statuses;
-  for (const auto& r : result.rows) statuses[to_string(r.status)]++;
-  // Rows resumed from a journal were run by an earlier job: not counted.
-  std::vector<long> cases_by_rank(static_cast<std::size_t>(std::max(result.ranks, 1)), 0);
-  for (const auto& r : result.rows)
-    if (r.rank >= 0 && r.rank < result.ranks) ++cases_by_rank[static_cast<std::size_t>(r.rank)];
-  auto list = [](const std::vector<double>& v) {
-    json a = json::array();
-    for (double x : v) a.push_back(std::isinf(x) ? json("inf") : json(x));
-    return a;
-  };
-  json not_applicable = json::array();
-  for (const auto& e : result.not_applicable)
-    not_applicable.push_back({{"what", e.what}, {"reason", e.reason}, {"combinations", e.combinations}});
-  json methods = json::array();
-  for (const std::string& name : config.methods) {
-    const MethodInfo& m = method_info(name);
-    json parameters = json::object();
-    for (const MethodParameter& p : m.parameters) parameters[p.name] = list(axis_of(config, p));
-    methods.push_back({{"name", m.name}, {"family", to_string(m.family)}, {"accuracy_knob", m.accuracy.name},
-                       {"ladder", list(ladder_of(config, m))}, {"parameters", parameters}});
-  }
-  json scenarios = json::array();
-  for (const std::string& name : config.scenarios) {
-    json settings = json::object();
-    for (const auto& [key, value] : find_scenario(name).settings) settings[key] = value;
-    scenarios.push_back({{"name", name}, {"settings", settings}});
-  }
-  json systems = json::array(), models = json::array();
-  for (auto s : config.systems) systems.push_back(system_name(s));
-  for (auto m : config.models) models.push_back(to_string(m));
-  RunSpec pins;
-  pins.actuator = config.actuator;
-  RunSpec oscillator_pins;
-  oscillator_pins.system = SystemKind::oscillator;
-  oscillator_pins.oscillator = config.oscillator;
-  return {
-      {"environment", environment_json()},
-      {"config",
-       {{"systems", systems},
-        {"scenarios", scenarios},
-        {"models", models},
-        {"methods", methods},
-        {"masses_kg", list(config.masses_kg)},
-        {"bulk_moduli_Pa", list(config.bulk_moduli_Pa)},
-        {"dt_out_s", config.dt_out_s},
-        {"reference", {{"methods", reference_methods()}, {"rtol", config.reference_rtol}, {"atol", config.reference_rtol},
-                       {"trust", "max position difference to the second reference method at the same tolerance "
-                                 "and to the first at a ten times looser one"}}},
-        {"repeats", config.repeats},
-        {"repeat_budget_s", config.repeat_budget_s},
-        {"jobs", config.jobs},
-        {"actuator_parameters", parameters_json(pins)},
-        {"oscillator_parameters", parameters_json(oscillator_pins)}}},
-      {"cases", result.rows.size()},
-      {"not_applicable", not_applicable},
-      {"statuses", statuses},
-      {"wall_s", result.wall_s},
-      {"references", {{"distinct", result.references}, {"computed_by_rank", result.references_computed_by_rank}}},
-      {"ranks", result.ranks},
-      {"cases_by_rank", cases_by_rank},
-  };
-}
 
 }  // namespace frictionlab

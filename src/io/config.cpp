@@ -4,6 +4,8 @@
 #include <toml++/toml.h>
 
 #include "frictionlab/io.hpp"
+#include "frictionlab/options.hpp"
+#include "frictionlab/parameter_table.hpp"
 #include "frictionlab/parameters.hpp"
 
 namespace frictionlab {
@@ -32,6 +34,19 @@ std::vector<std::pair<std::string, ConfigValue>> read_config(const std::string& 
       throw InputError("--config '" + path + "': " + name + " must be a number or a string");
   }
   return entries;
+}
+
+void apply_config_file(RunSpec& spec, const std::string& path) {
+  for (const auto& [name, value] : read_config(path)) {
+    if (const double* number = std::get_if<double>(&value)) {
+      if (spec.system == SystemKind::actuator)
+        set_parameter(spec.actuator, name, *number);
+      else
+        set_parameter(spec.oscillator, name, *number);
+    } else {
+      set_parameter(spec, name, std::get<std::string>(value));
+    }
+  }
 }
 
 }  // namespace frictionlab

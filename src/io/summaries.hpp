@@ -11,11 +11,10 @@
 #include "frictionlab/run.hpp"
 #include "frictionlab/scenario_runs.hpp"
 #include "frictionlab/sweep.hpp"
+#include "parameters_json.hpp"
 
 namespace frictionlab {
 
-// The parameters of the spec's system, by name (numbers as numbers).
-nlohmann::json parameters_json(const RunSpec& spec);
 // The settings that set the method's accuracy ({"step_s"} or {"rtol", "atol"})
 // and its own parameters.
 nlohmann::json accuracy_json(const RunSpec& spec);

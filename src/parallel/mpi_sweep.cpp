@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "frictionlab/parameters.hpp"
-#include "harness/sweep_work.hpp"
+#include "sweep_work.hpp"
 #include "in_flight.hpp"
 #include "mpi.hpp"
 #include "mpi_session.hpp"

@@ -14,7 +14,7 @@
 #include "frictionlab/scenarios.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
-#include "io/summaries.hpp"
+#include "summaries.hpp"
 
 namespace py = pybind11;
 using namespace frictionlab;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "frictionlab/solver_error.hpp"
-#include "frictionlab/strategy.hpp"
+#include "frictionlab/solver_stats.hpp"
 
 namespace frictionlab {
 

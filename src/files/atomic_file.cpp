@@ -7,7 +7,7 @@
 #include <mutex>
 #include <unistd.h>
 
-#include "frictionlab/io.hpp"
+#include "frictionlab/atomic_file.hpp"
 #include "frictionlab/parameters.hpp"
 
 namespace frictionlab {

@@ -7,7 +7,7 @@
 
 #include "frictionlab/sweep.hpp"
 #include "frictionlab/version.hpp"
-#include "io/summaries.hpp"
+#include "summaries.hpp"
 
 namespace frictionlab {
 

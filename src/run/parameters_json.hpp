@@ -1,0 +1,14 @@
+// The parameters of a run's system by name, as JSON (numbers as numbers):
+// what the summaries print and what the reference cache keys on. Private to
+// the library (a user of the public headers does not inherit nlohmann_json).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "frictionlab/run.hpp"
+
+namespace frictionlab {
+
+nlohmann::json parameters_json(const RunSpec& spec);
+
+}  // namespace frictionlab

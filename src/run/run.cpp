@@ -1,0 +1,69 @@
+#include "frictionlab/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "frictionlab/parameter_table.hpp"
+
+namespace frictionlab {
+
+SystemKind parse_system_kind(const std::string& text) {
+  if (text == "actuator") return SystemKind::actuator;
+  if (text == "oscillator") return SystemKind::oscillator;
+  throw InputError("--system: '" + text + "' is unknown; allowed: actuator, oscillator");
+}
+
+const char* system_name(SystemKind system) { return system == SystemKind::actuator ? "actuator" : "oscillator"; }
+
+void set_parameter(RunSpec& spec, const std::string& name, const std::string& text) {
+  if (spec.system == SystemKind::actuator)
+    set_parameter(spec.actuator, name, text);
+  else
+    set_parameter(spec.oscillator, name, text);
+}
+
+std::unique_ptr<FrictionSystem> make_system(const RunSpec& spec) {
+  if (spec.system == SystemKind::oscillator) return std::make_unique<Oscillator>(spec.oscillator);
+  return std::make_unique<Actuator>(spec.actuator, spec.model);
+}
+
+void check_output_size(const RunSpec& spec, double t_end_s) {
+  if (!(spec.dt_out_s >= 0.0) || !std::isfinite(spec.dt_out_s))
+    throw InputError("--dt-out: must be >= 0 (0 = every step) and finite");
+  if (!(spec.max_output_rows >= 1.0))
+    throw InputError("--max-output-rows is out of range; allowed: >= 1");
+  if (spec.dt_out_s == 0.0) return;  // every step: bounded by the step count
+  const double rows = std::floor(t_end_s / spec.dt_out_s) + 2.0;
+  if (!(rows <= spec.max_output_rows)) {
+    std::ostringstream s;
+    s << "--dt-out = " << spec.dt_out_s << " gives " << rows << " output rows over t_end_s = " << t_end_s
+      << " s; allowed: at most --max-output-rows = " << spec.max_output_rows
+      << " (raise it, or choose a coarser --dt-out)";
+    throw InputError(s.str());
+  }
+}
+
+RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy) {
+  check_output_size(spec, system.t_end_s());
+  TrajectoryRecorder trajectory(output_grid(system.t_end_s(), spec.dt_out_s));
+  const auto start = std::chrono::steady_clock::now();
+  RunResult result = strategy.run(system, trajectory);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {std::move(result), std::move(trajectory), wall_s};
+}
+
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+TrackingMetrics tracking_of(const RunSpec& spec, const std::vector<ModeEvent>& events) {
+  std::vector<InputSignal::Reversal> reversals;
+  if (spec.system == SystemKind::actuator) reversals = command_signal(spec.actuator).reversals(spec.actuator.t_end_s);
+  return tracking_metrics(reversals, events);
+}
+
+}  // namespace frictionlab
