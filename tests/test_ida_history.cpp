@@ -22,7 +22,7 @@ void driven_rates(double t, const double* x, double* dx) {
   dx[1] = -400.0 * x[0] - 0.5 * x[1] + std::sin(7.0 * t);
   dx[2] = x[0] - 0.1 * x[2];
 }
-int driven_residual(realtype t, N_Vector y, N_Vector yp, N_Vector r, void*) {
+int driven_residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void*) {
   double f[3];
   driven_rates(t, N_VGetArrayPointer(y), f);
   for (int i = 0; i < 3; ++i) N_VGetArrayPointer(r)[i] = N_VGetArrayPointer(yp)[i] - f[i];

@@ -17,7 +17,7 @@ namespace {
 
 // A damped oscillator driven at another frequency: smooth, never settling, so
 // CVODE climbs to high order and keeps changing its step.
-int driven_oscillator(realtype t, N_Vector y, N_Vector ydot, void*) {
+int driven_oscillator(sunrealtype t, N_Vector y, N_Vector ydot, void*) {
   const double* x = N_VGetArrayPointer(y);
   double* dx = N_VGetArrayPointer(ydot);
   dx[0] = x[1];

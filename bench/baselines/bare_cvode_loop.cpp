@@ -56,7 +56,7 @@ struct Hybrid {
   }
 };
 
-int rhs(realtype, N_Vector yv, N_Vector ydotv, void* data) {
+int rhs(sunrealtype, N_Vector yv, N_Vector ydotv, void* data) {
   const Hybrid& h = *static_cast<Hybrid*>(data);
   const double* y = N_VGetArrayPointer(yv);
   const double active = h.plant->active_force_N(y);
@@ -64,7 +64,7 @@ int rhs(realtype, N_Vector yv, N_Vector ydotv, void* data) {
   return 0;
 }
 
-int roots(realtype, N_Vector yv, realtype* g, void* data) {
+int roots(sunrealtype, N_Vector yv, sunrealtype* g, void* data) {
   const Hybrid& h = *static_cast<Hybrid*>(data);
   const BareActuator& a = *h.plant;
   const double* y = N_VGetArrayPointer(yv);

@@ -81,7 +81,7 @@ class ArkodeIntegrator : public SundialsIntegrator {
       // rtol 1e-8. Re-forming the matrix resets the rate.
       check(ARKStepSetDeltaGammaMax(mem, gamma_change_reforming_matrix), "ARKStepSetDeltaGammaMax", Package::arkode, t);
       check(ARKStepSetUserData(mem, &data_), "ARKStepSetUserData", Package::arkode, t);
-      check(ARKStepSetErrHandlerFn(mem, sundials::capture_error, &data_.solver_message), "ARKStepSetErrHandlerFn", Package::arkode, t);
+      sundials::capture_errors(Package::arkode, mem, &data_.solver_message, t);
       check(ARKStepSetLinearSolver(mem, solver_, matrix_), "ARKStepSetLinearSolver", Package::arkode, t);
       check(ARKStepSetMaxNumSteps(mem, max_steps_), "ARKStepSetMaxNumSteps", Package::arkode, t);
       check(ARKStepSetMaxErrTestFails(mem, max_error_test_failures_), "ARKStepSetMaxErrTestFails", Package::arkode, t);

@@ -53,7 +53,7 @@ class CvodeIntegrator : public SundialsIntegrator {
       check(CVodeInit(mem, ode_rhs, t, y_), "CVodeInit", Package::cvode, t);
       check(CVodeSVtolerances(mem, rtol_, abstol_), "CVodeSVtolerances", Package::cvode, t);
       check(CVodeSetUserData(mem, &data_), "CVodeSetUserData", Package::cvode, t);
-      check(CVodeSetErrHandlerFn(mem, sundials::capture_error, &data_.solver_message), "CVodeSetErrHandlerFn", Package::cvode, t);
+      sundials::capture_errors(Package::cvode, mem, &data_.solver_message, t);
       check(CVodeSetLinearSolver(mem, solver_, matrix_), "CVodeSetLinearSolver", Package::cvode, t);
       check(CVodeSetMaxNumSteps(mem, max_steps_), "CVodeSetMaxNumSteps", Package::cvode, t);
       check(CVodeSetMaxErrTestFails(mem, max_error_test_failures_), "CVodeSetMaxErrTestFails", Package::cvode, t);

@@ -14,20 +14,20 @@ namespace {
 using sundials::check;
 using sundials::Package;
 
-int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user_data) {
+int residual(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user_data) {
   return guarded(user_data, [&](IntegrableProblem& p) {
     p.residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
   });
 }
 
-int roots(realtype t, N_Vector yy, N_Vector, realtype* gout, void* user_data) {
+int roots(sunrealtype t, N_Vector yy, N_Vector, sunrealtype* gout, void* user_data) {
   return guarded(user_data, [&](IntegrableProblem& p) { p.roots(t, N_VGetArrayPointer(yy), gout); });
 }
 
 // dF/dy + cj dF/dy' into SUNDIALS' dense (column-major) matrix: the problem's
 // analytic matrix where it has one, else forward differences of the residual
 // (counted with the Jacobian's residual evaluations).
-int jacobian(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix matrix, void* user_data,
+int jacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix matrix, void* user_data,
              N_Vector tmp1, N_Vector tmp2, N_Vector) {
   auto* data = static_cast<CallbackData*>(user_data);
   return guarded(user_data, [&](IntegrableProblem& problem) {
@@ -103,7 +103,7 @@ class IdaIntegrator : public SundialsIntegrator {
       check(IDAInit(mem, residual, t, yy_, yp_), "IDAInit", Package::ida, t);
       check(IDASVtolerances(mem, rtol_, abstol_), "IDASVtolerances", Package::ida, t);
       check(IDASetUserData(mem, &data_), "IDASetUserData", Package::ida, t);
-      check(IDASetErrHandlerFn(mem, sundials::capture_error, &data_.solver_message), "IDASetErrHandlerFn", Package::ida, t);
+      sundials::capture_errors(Package::ida, mem, &data_.solver_message, t);
       check(IDASetLinearSolver(mem, solver_, matrix_), "IDASetLinearSolver", Package::ida, t);
       if (analytic_jacobian_) check(IDASetJacFn(mem, jacobian), "IDASetJacFn", Package::ida, t);
       check(IDASetMaxNumSteps(mem, max_steps_), "IDASetMaxNumSteps", Package::ida, t);

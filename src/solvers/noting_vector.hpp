@@ -24,7 +24,7 @@ namespace detail {
 // What the noting combination fills, for the call being made on this thread.
 inline thread_local NotedCombination* noting = nullptr;
 
-inline int noting_linear_combination(int count, realtype* c, N_Vector* vectors, N_Vector z) {
+inline int noting_linear_combination(int count, sunrealtype* c, N_Vector* vectors, N_Vector z) {
   if (noting != nullptr) {
     noting->count = count;
     for (int i = 0; i < count && i < NotedCombination::capacity; ++i) {

@@ -54,7 +54,7 @@ struct PackageCalls {
   sundials::Package package;
   const char* solve;  // "CVode", "IDASolve"
   int too_much_work_flag;
-  int (*get_dky)(void*, realtype, int, N_Vector);
+  int (*get_dky)(void*, sunrealtype, int, N_Vector);
   const char* get_dky_name;
   int (*get_root_info)(void*, int*);
   const char* get_root_info_name;
@@ -62,7 +62,7 @@ struct PackageCalls {
   // (null where the package does not say: then every sample asks get_dky).
   int (*get_last_order)(void*, int*);
   const char* get_last_order_name;
-  int (*get_current_time)(void*, realtype*);
+  int (*get_current_time)(void*, sunrealtype*);
   const char* get_current_time_name;
   struct Counter {
     int (*get)(void*, long*);
@@ -73,10 +73,10 @@ struct PackageCalls {
 };
 
 // The ODE form's callbacks, whose signatures CVODE and ARKODE share.
-inline int ode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
+inline int ode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return guarded(user_data, [&](IntegrableProblem& p) { p.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
 }
-inline int ode_roots(realtype t, N_Vector y, realtype* gout, void* user_data) {
+inline int ode_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
   return guarded(user_data, [&](IntegrableProblem& p) { p.roots(t, N_VGetArrayPointer(y), gout); });
 }
 

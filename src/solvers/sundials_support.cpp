@@ -9,8 +9,26 @@
 
 namespace frictionlab::sundials {
 
-void capture_error(int, const char*, const char*, char* message, void* last_message) {
+namespace {
+
+void keep_message(int, const char*, const char*, char* message, void* last_message) {
   *static_cast<std::string*>(last_message) = message ? message : "";
+}
+
+}  // namespace
+
+void capture_errors(Package package, void* memory, std::string* last_message, double t_s) {
+  switch (package) {
+    case Package::cvode:
+      return check(CVodeSetErrHandlerFn(memory, keep_message, last_message), "CVodeSetErrHandlerFn", package, t_s);
+    case Package::ida:
+      return check(IDASetErrHandlerFn(memory, keep_message, last_message), "IDASetErrHandlerFn", package, t_s);
+    case Package::arkode:
+      return check(ARKStepSetErrHandlerFn(memory, keep_message, last_message), "ARKStepSetErrHandlerFn", package,
+                   t_s);
+    case Package::other:
+      return;
+  }
 }
 
 void check(int flag, const char* function, Package package, double t_s, const std::string* detail) {

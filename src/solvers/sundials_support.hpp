@@ -1,6 +1,12 @@
 // SUNDIALS, wrapped once: RAII owners for every SUNDIALS object the solvers
 // create, and one checker that turns a return flag into a SolverError naming
 // the function, its flag and the simulated time. Nothing leaks on an error path.
+//
+// Built and tested with SUNDIALS 6.x (Debian 12's 6.4.1). The calls that
+// SUNDIALS 7 removed or changed are made here and only here (the context's
+// creation: SUNContext_Create(SUN_COMM_NULL, ...) in 7; the error handlers:
+// SUNContext_PushErrHandler in 7, replacing the packages' *SetErrHandlerFn),
+// so a port to 7 is this file and its .cpp.
 #pragma once
 
 #include <memory>
@@ -22,10 +28,9 @@ enum class Package { cvode, ida, arkode, other };
 // when given, is SUNDIALS' own explanation (see capture_error).
 void check(int flag, const char* function, Package package, double t_s, const std::string* detail = nullptr);
 
-// An error handler for CVodeSetErrHandlerFn / IDASetErrHandlerFn: keeps the last
-// message (a std::string passed as user data) instead of printing it, so that a
-// failure is reported once, on one line, by check().
-void capture_error(int error_code, const char* module, const char* function, char* message, void* last_message);
+// Has the package keep its last error message in *last_message instead of
+// printing it, so that a failure is reported once, on one line, by check().
+void capture_errors(Package package, void* memory, std::string* last_message, double t_s);
 // The SolverError check() throws for a failed flag.
 SolverError failure(int flag, const char* function, Package package, double t_s, const std::string& detail);
 // For the constructors that return NULL on failure.
