@@ -152,249 +152,331 @@ IntegratorSettings integrator_settings(const StrategySettings& settings, std::ve
   return s;
 }
 
-RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const StateLayout& layout,
-                           const IntegratorFactory& make_integrator, const StrategySettings& settings,
-                           Observer& observer) {
-  const std::size_t n = problem.size();
-  const double t_end = horizon.t_end_s;
-  std::vector<double> discontinuities = horizon.input_discontinuities_s;
-  std::sort(discontinuities.begin(), discontinuities.end());
-  auto segment_at = [&](double t) {
-    return static_cast<int>(std::upper_bound(discontinuities.begin(), discontinuities.end(), t) -
-                            discontinuities.begin());
+namespace {
+
+// The loop, in the steps Drake's Simulator names: advance the integrator one
+// step, locate the guards that fired in it, sample the output grid up to where
+// the step (or the event) ended, handle the event. Its state is the run's.
+class EventLoop {
+ public:
+  EventLoop(HybridProblem& problem, const Horizon& horizon, const IntegratorFactory& make_integrator,
+            const StrategySettings& settings, Observer& observer)
+      : problem_(problem),
+        settings_(settings),
+        observer_(observer),
+        n_(problem.size()),
+        t_end_(horizon.t_end_s),
+        discontinuities_(horizon.input_discontinuities_s),
+        integrated_(problem),
+        integrator_(make_integrator(integrated_)),
+        y_(n_),
+        y_event_(n_),
+        y_probe_(n_),
+        wanted_(observer.output_times()),
+        every_step_(wanted_.empty()),
+        chatter_(settings.max_events, settings.event_window_s) {
+    std::sort(discontinuities_.begin(), discontinuities_.end());
+  }
+
+  RunResult run(const StateLayout& layout) {
+    segment_ = segment_at(t_);
+    problem_.set_input_segment(segment_);
+    problem_.start(t_, y_.data());
+    stop_time_ = next_stop_after(t_);
+    observer_.begin(layout);
+    restart();
+    if (every_step_) record(t_, y_.data());
+    for (; next_output_ < wanted_.size() && wanted_[next_output_] <= t_; ++next_output_) record(t_, y_.data());
+    for (;;) {
+      if (at_stop_time()) {
+        if (!pass_stop_time()) break;
+        continue;
+      }
+      Step step = advance();
+      locate_guards(step);
+      sample(step);
+      if (step.fired >= 0) handle_event(step);
+    }
+    return finish();
+  }
+
+ private:
+  // One internal step of the integrator, and what the loop found in it.
+  struct Step {
+    double t_previous = 0.0, t_step = 0.0;
+    Integrator::Stop stop = Integrator::Stop::step;
+    // The grid's points from the next output on: before the step's end, and
+    // through it (those exactly at its end).
+    std::vector<double>::const_iterator grid_left, before_step_end, through_step_end;
+    long fired = -1;  // the guard that fired first, if any
+    double t_event = 0.0;
+    bool end_read = false;  // g_ holds the guards at t_step
   };
-  auto next_stop_after = [&](double t) {
-    auto next = std::upper_bound(discontinuities.begin(), discontinuities.end(), t);
-    return next != discontinuities.end() && *next < t_end ? *next : t_end;
-  };
 
-  ArmedRoots integrated(problem);
-  const std::unique_ptr<Integrator> integrator = make_integrator(integrated);
-
-  std::vector<double> y(n), y_event(n), y_probe(n), g, g_probe, g_start, g_end, g_mid;
-  std::vector<double> grid_states;  // a step's samples
-  std::vector<HybridProblem::View> grid_contacts;
-  double t = 0.0;
-  int segment = segment_at(t);
-  problem.set_input_segment(segment);
-  problem.start(t, y.data());
-  double stop_time = next_stop_after(t);
-
-  const std::vector<double>& wanted = observer.output_times();
-  const bool every_step = wanted.empty();
-  std::size_t next_output = 0;
-  auto record = [&](double at_t, const double* state) {
-    const HybridProblem::View v = problem.view(at_t, state);
-    observer.record({at_t, state, n, v.velocity_m_per_s, v.mode, v.friction_N});
-  };
-
-  observer.begin(layout);
-  RunResult result;
-  ChatterGuard chatter(settings.max_events, settings.event_window_s);
-  long restarts = 0, loop_root_evals = 0, steps_without_output = 0, total_steps = 0, steps_since_event = 0;
-
-  auto true_guards = [&](double at_t, const double* state, std::vector<double>& out) {
-    out.resize(problem.root_count());
-    problem.roots(at_t, state, out.data());
-    ++loop_root_evals;
-  };
-  bool any_directed = false;  // a guard with a firing direction exists in this segment (kinks have none)
-  auto restart = [&] {
-    problem.set_input_segment(segment);
-    integrator->restart(t, y.data(), problem.guard_directions(), stop_time);
-    true_guards(t, integrator->state(), g);
-    integrated.arm(g.data());
-    g_start = g;
-    const std::vector<int>& directions = problem.guard_directions();
-    any_directed = std::any_of(directions.begin(), directions.end(), [](int d) { return d != 0; });
-    steps_without_output = 0;
-  };
-  restart();
-  if (every_step) record(t, y.data());
-  for (; next_output < wanted.size() && wanted[next_output] <= t; ++next_output) record(t, y.data());
-
+  int segment_at(double t) const {
+    return static_cast<int>(std::upper_bound(discontinuities_.begin(), discontinuities_.end(), t) -
+                            discontinuities_.begin());
+  }
+  double next_stop_after(double t) const {
+    auto next = std::upper_bound(discontinuities_.begin(), discontinuities_.end(), t);
+    return next != discontinuities_.end() && *next < t_end_ ? *next : t_end_;
+  }
+  void record(double at_t, const double* state) {
+    const HybridProblem::View v = problem_.view(at_t, state);
+    observer_.record({at_t, state, n_, v.velocity_m_per_s, v.mode, v.friction_N});
+  }
+  void true_guards(double at_t, const double* state, std::vector<double>& out) {
+    out.resize(problem_.root_count());
+    problem_.roots(at_t, state, out.data());
+    ++loop_root_evals_;
+  }
   // An event closer than this to the stop time is taken as happening at it: a
   // solver cannot restart on an interval of zero length.
-  auto at_stop_time = [&] { return stop_time - t <= 1e-12 * std::max(1.0, std::abs(stop_time)); };
-  for (;;) {
-    if (at_stop_time()) {
-      // The stop time: an input discontinuity or the end of the run.
-      for (; next_output < wanted.size() && wanted[next_output] <= stop_time; ++next_output) record(stop_time, y.data());
-      if (stop_time >= t_end) break;
-      t = stop_time;
-      segment = segment_at(t);
-      stop_time = next_stop_after(t);
-      restart();
-      ++restarts;
-      continue;
-    }
+  bool at_stop_time() const { return stop_time_ - t_ <= 1e-12 * std::max(1.0, std::abs(stop_time_)); }
 
-    const double t_previous = t;
-    double t_step = t;
+  void restart() {
+    problem_.set_input_segment(segment_);
+    integrator_->restart(t_, y_.data(), problem_.guard_directions(), stop_time_);
+    true_guards(t_, integrator_->state(), g_);
+    integrated_.arm(g_.data());
+    g_start_ = g_;
+    const std::vector<int>& directions = problem_.guard_directions();
+    any_directed_ = std::any_of(directions.begin(), directions.end(), [](int d) { return d != 0; });
+    steps_without_output_ = 0;
+  }
+
+  // The stop time: an input discontinuity (restart after it) or the end of
+  // the run (false).
+  bool pass_stop_time() {
+    for (; next_output_ < wanted_.size() && wanted_[next_output_] <= stop_time_; ++next_output_)
+      record(stop_time_, y_.data());
+    if (stop_time_ >= t_end_) return false;
+    t_ = stop_time_;
+    segment_ = segment_at(t_);
+    stop_time_ = next_stop_after(t_);
+    restart();
+    ++restarts_;
+    return true;
+  }
+
+  Step advance() {
+    Step step;
+    step.t_previous = t_;
+    step.t_step = t_;
     // (An output within round-off of t, left by an event just before it, is no
     // size for a first step: CVODE would refuse it as too close.)
-    std::size_t ahead = next_output;
-    while (ahead < wanted.size() && wanted[ahead] - t <= 1e-12 * std::max(1.0, std::abs(t))) ++ahead;
-    const double next_wanted = every_step || ahead >= wanted.size() ? stop_time : std::min(wanted[ahead], stop_time);
-    const Integrator::Stop stop = integrator->step(next_wanted, t_step);
-    if (++steps_without_output > settings.max_steps) throw integrator->too_much_work(settings.max_steps, t_step);
+    std::size_t ahead = next_output_;
+    while (ahead < wanted_.size() && wanted_[ahead] - t_ <= 1e-12 * std::max(1.0, std::abs(t_))) ++ahead;
+    const double next_wanted =
+        every_step_ || ahead >= wanted_.size() ? stop_time_ : std::min(wanted_[ahead], stop_time_);
+    step.stop = integrator_->step(next_wanted, step.t_step);
+    if (++steps_without_output_ > settings_.max_steps)
+      throw integrator_->too_much_work(settings_.max_steps, step.t_step);
     // The whole run's work is bounded too: restarts (a kink crossed again and
     // again) reset the count above.
-    ++steps_since_event;
-    if (static_cast<double>(++total_steps) > settings.max_work_steps) {
+    ++steps_since_event_;
+    if (static_cast<double>(++total_steps_) > settings_.max_work_steps) {
       std::ostringstream s;
       s.precision(9);
-      s << "more than --max-work-steps = " << settings.max_work_steps << " internal steps over the run, at t = "
-        << t_step << " s (" << restarts << " restarts so far; raise --max-work-steps to allow it)";
+      s << "more than --max-work-steps = " << settings_.max_work_steps << " internal steps over the run, at t = "
+        << step.t_step << " s (" << restarts_ << " restarts so far; raise --max-work-steps to allow it)";
       throw SolverError(s.str());
     }
     // The samples this step will take: the grid's points up to its end and
     // the midpoint guard read (reused below unless an event cuts the step).
-    const auto grid_left = wanted.begin() + static_cast<long>(next_output);
-    auto before_step_end = first_not_before(grid_left, wanted.end(), t_step);
-    auto through_step_end = before_step_end;
-    while (through_step_end != wanted.end() && *through_step_end == t_step) ++through_step_end;
-    integrator->expect_samples(static_cast<std::size_t>(through_step_end - grid_left) + (any_directed ? 1 : 0));
+    step.grid_left = wanted_.begin() + static_cast<long>(next_output_);
+    step.before_step_end = first_not_before(step.grid_left, wanted_.end(), step.t_step);
+    step.through_step_end = step.before_step_end;
+    while (step.through_step_end != wanted_.end() && *step.through_step_end == step.t_step) ++step.through_step_end;
+    integrator_->expect_samples(static_cast<std::size_t>(step.through_step_end - step.grid_left) +
+                                (any_directed_ ? 1 : 0));
+    step.t_event = step.t_step;
+    return step;
+  }
 
-    // Which guard fires first in this step, if any: an armed guard leaving
-    // zero in its firing direction, or a root the integrator located.
-    long fired = -1;
-    double t_event = t_step;
-    bool end_read = false;  // g holds the guards at t_step
-    const std::vector<int>& directions = problem.guard_directions();
-    // Guard k, quiet at `quiet` and firing at `firing` within this step, fires
-    // at the first instant it shows its firing sign (bisection on the
-    // interpolant); the earliest such guard wins, ties by priority.
-    auto fire_first_crossing = [&](std::size_t k, double quiet, double firing) {
-      for (int i = 0; i < 200; ++i) {
-        const double probe = 0.5 * (quiet + firing);
-        if (!(probe > quiet && probe < firing)) break;
-        integrator->interpolate(probe, y_probe.data());
-        true_guards(probe, y_probe.data(), g_probe);
-        (sgn(g_probe[k]) == directions[k] ? firing : quiet) = probe;
-      }
-      if (fired < 0 || firing < t_event ||
-          (firing == t_event && problem.guard_priority(k) > problem.guard_priority(static_cast<std::size_t>(fired)))) {
-        fired = static_cast<long>(k);
-        t_event = firing;
-      }
-    };
-    if (integrated.any_armed()) {
-      true_guards(t_step, integrator->state(), g);
-      end_read = true;
-      for (std::size_t k = 0; k < g.size(); ++k) {
-        if (!integrated.armed(k) || g[k] == 0.0) continue;
-        if (sgn(g[k]) != directions[k]) {
-          integrated.disarm(k);  // left zero on its quiet side: SUNDIALS watches it from here
-          continue;
-        }
-        fire_first_crossing(k, t_previous, t_step);
-      }
-      if (fired >= 0) integrator->interpolate(t_event, y_event.data());
+  // Guard k, quiet at `quiet` and firing at `firing` within this step, fires
+  // at the first instant it shows its firing sign (bisection on the
+  // interpolant); the earliest such guard wins, ties by priority.
+  void fire_first_crossing(Step& step, std::size_t k, double quiet, double firing) {
+    const std::vector<int>& directions = problem_.guard_directions();
+    for (int i = 0; i < 200; ++i) {
+      const double probe = 0.5 * (quiet + firing);
+      if (!(probe > quiet && probe < firing)) break;
+      integrator_->interpolate(probe, y_probe_.data());
+      true_guards(probe, y_probe_.data(), g_probe_);
+      (sgn(g_probe_[k]) == directions[k] ? firing : quiet) = probe;
     }
-    // A guard that crosses zero and comes back within one step changes no sign
-    // between the step's ends, so root finding never sees it: a force that
-    // exceeds FSJ for less than a step leaves the contact stuck (measured: the
-    // chirp on 1e9 Pa oil at 1 kg, FA above FSJ by 0.026 N for 86 us, missed
-    // by CVODE at rtol 1e-8 to 1e-10). So every directed guard is also read at
-    // the step's midpoint; one quiet at both ends but firing there fires at the
-    // first instant it does, located by bisection as an armed guard is.
-    //
-    // A guard that touches its firing side for a small part of a step can be
-    // quiet at the midpoint too (a break-away that grazes FSJ: the chirp's,
-    // above by 0.026 N for 86 us, missed by ARKODE's millisecond steps at
-    // rtol 1e-6 and 1e-8). Where the three readings of a guard curve towards
-    // its firing side, the parabola through them peaks inside the step, and
-    // the guard is read there too: a smooth peak shorter than the step is
-    // found where the step is short against the guard's own time scale.
-    if (fired < 0 && stop != Integrator::Stop::root && any_directed) {
-      if (end_read) g_end = g;
-      else true_guards(t_step, integrator->state(), g_end);
-      const double half = 0.5 * (t_step - t_previous), mid = t_previous + half;
-      integrator->interpolate(mid, y_probe.data());
-      true_guards(mid, y_probe.data(), g_mid);
-      for (std::size_t k = 0; k < g_mid.size(); ++k) {
-        const int d = directions[k];
-        if (d == 0 || integrated.armed(k) || sgn(g_start[k]) == d || sgn(g_end[k]) == d) continue;
-        if (sgn(g_mid[k]) == d) {
-          fire_first_crossing(k, t_previous, mid);
-          continue;
-        }
-        // d g towards firing, at t = mid + u half, u = -1, 0, 1: a u^2 + b u + c.
-        const double a = 0.5 * d * (g_start[k] + g_end[k]) - d * g_mid[k], b = 0.5 * d * (g_end[k] - g_start[k]);
-        if (!(a < 0.0)) continue;
-        const double u = -b / (2.0 * a);
-        if (!(std::abs(u) < 1.0)) continue;
-        const double peak = mid + u * half;
-        if (!(peak > t_previous && peak < t_step)) continue;
-        integrator->interpolate(peak, y_probe.data());
-        true_guards(peak, y_probe.data(), g_probe);
-        if (sgn(g_probe[k]) == d) fire_first_crossing(k, t_previous, peak);
-      }
-      if (fired >= 0) integrator->interpolate(t_event, y_event.data());
-      g_start = g_end;
-    }
-    if (fired < 0 && stop == Integrator::Stop::root) {
-      const std::vector<std::size_t> found = integrator->roots_found();
-      if (found.empty()) throw SolverError("root return without a root at t = " + std::to_string(t_step));
-      fired = static_cast<long>(found.front());
-      for (std::size_t k : found)
-        if (problem.guard_priority(k) > problem.guard_priority(static_cast<std::size_t>(fired))) fired = static_cast<long>(k);
-      std::copy(integrator->state(), integrator->state() + n, y_event.begin());
-    }
-    const double t_reached = fired >= 0 ? t_event : t_step;
-    const double* state_reached = fired >= 0 ? y_event.data() : integrator->state();
-
-    // The output grid from the integrator's interpolant, the step's points
-    // asked in one call; a sample exactly at an event is its left limit.
-    auto inside = before_step_end, reached = through_step_end;
-    if (fired >= 0) {  // the step ends at the event: scanned again up to it
-      for (inside = grid_left; inside != wanted.end() && *inside < t_reached;) ++inside;
-      for (reached = inside; reached != wanted.end() && *reached == t_reached;) ++reached;
-    }
-    if (inside > grid_left) {
-      const auto count = static_cast<std::size_t>(inside - grid_left);
-      // Grown, never shrunk: resizing down and up again zero-filled the rows
-      // each time (9 instructions a sample on Figure 3's grid).
-      if (grid_states.size() < count * n) grid_states.resize(count * n);
-      if (grid_contacts.size() < count) grid_contacts.resize(count);
-      integrator->interpolate_many(&*grid_left, count, n, grid_states.data());
-      problem.view_block(&*grid_left, grid_states.data(), count, grid_contacts.data());
-      observer.record_block({count, n, &*grid_left, grid_states.data(), grid_contacts.data()});
-    }
-    for (auto at = inside; at < reached; ++at) record(t_reached, state_reached);
-    if (reached > grid_left) steps_without_output = 0;
-    next_output = static_cast<std::size_t>(reached - wanted.begin());
-    if (every_step) record(t_reached, state_reached), steps_without_output = 0;
-    std::copy(state_reached, state_reached + n, y.begin());
-    t = t_reached;
-    if (fired < 0) continue;
-
-    const HybridProblem::Jump jump = problem.fire(static_cast<std::size_t>(fired), t, y.data());
-    if (jump.logged) {
-      observer.on_event(jump.event);
-      ++result.stats.events;
-    }
-    // Every guard that fires counts, kinks included: a kink crossed at a Zeno
-    // rate stalls a run as surely as a mode that chatters.
-    chatter.note(t, problem.configuration_name(), steps_since_event);
-    steps_since_event = 0;
-    if (!at_stop_time()) {
-      restart();
-      ++restarts;
+    if (step.fired < 0 || firing < step.t_event ||
+        (firing == step.t_event &&
+         problem_.guard_priority(k) > problem_.guard_priority(static_cast<std::size_t>(step.fired)))) {
+      step.fired = static_cast<long>(k);
+      step.t_event = firing;
     }
   }
 
-  const long events = result.stats.events;
-  result.stats = integrator->counters();
-  result.stats.events = events;
-  result.stats.restarts = restarts;
-  result.stats.root_evals += loop_root_evals;
-  result.final_state = y;
-  const HybridProblem::View last = problem.view(t, y.data());
-  result.final_mode = last.mode;
-  result.final_velocity_m_per_s = last.velocity_m_per_s;
-  return result;
+  // Which guard fires first in this step, if any: an armed guard leaving
+  // zero in its firing direction, a directed guard that fires inside the step
+  // and is back by its end, or a root the integrator located.
+  void locate_guards(Step& step) {
+    if (integrated_.any_armed()) locate_armed_guards(step);
+    if (step.fired < 0 && step.stop != Integrator::Stop::root && any_directed_) locate_excursions(step);
+    if (step.fired < 0 && step.stop == Integrator::Stop::root) {
+      const std::vector<std::size_t> found = integrator_->roots_found();
+      if (found.empty()) throw SolverError("root return without a root at t = " + std::to_string(step.t_step));
+      step.fired = static_cast<long>(found.front());
+      for (std::size_t k : found)
+        if (problem_.guard_priority(k) > problem_.guard_priority(static_cast<std::size_t>(step.fired)))
+          step.fired = static_cast<long>(k);
+      std::copy(integrator_->state(), integrator_->state() + n_, y_event_.begin());
+    }
+  }
+
+  void locate_armed_guards(Step& step) {
+    const std::vector<int>& directions = problem_.guard_directions();
+    true_guards(step.t_step, integrator_->state(), g_);
+    step.end_read = true;
+    for (std::size_t k = 0; k < g_.size(); ++k) {
+      if (!integrated_.armed(k) || g_[k] == 0.0) continue;
+      if (sgn(g_[k]) != directions[k]) {
+        integrated_.disarm(k);  // left zero on its quiet side: SUNDIALS watches it from here
+        continue;
+      }
+      fire_first_crossing(step, k, step.t_previous, step.t_step);
+    }
+    if (step.fired >= 0) integrator_->interpolate(step.t_event, y_event_.data());
+  }
+
+  // A guard that crosses zero and comes back within one step changes no sign
+  // between the step's ends, so root finding never sees it: a force that
+  // exceeds FSJ for less than a step leaves the contact stuck (measured: the
+  // chirp on 1e9 Pa oil at 1 kg, FA above FSJ by 0.026 N for 86 us, missed
+  // by CVODE at rtol 1e-8 to 1e-10). So every directed guard is also read at
+  // the step's midpoint; one quiet at both ends but firing there fires at the
+  // first instant it does, located by bisection as an armed guard is.
+  //
+  // A guard that touches its firing side for a small part of a step can be
+  // quiet at the midpoint too (a break-away that grazes FSJ: the chirp's,
+  // above by 0.026 N for 86 us, missed by ARKODE's millisecond steps at
+  // rtol 1e-6 and 1e-8). Where the three readings of a guard curve towards
+  // its firing side, the parabola through them peaks inside the step, and
+  // the guard is read there too: a smooth peak shorter than the step is
+  // found where the step is short against the guard's own time scale.
+  void locate_excursions(Step& step) {
+    const std::vector<int>& directions = problem_.guard_directions();
+    if (step.end_read) g_end_ = g_;
+    else true_guards(step.t_step, integrator_->state(), g_end_);
+    const double half = 0.5 * (step.t_step - step.t_previous), mid = step.t_previous + half;
+    integrator_->interpolate(mid, y_probe_.data());
+    true_guards(mid, y_probe_.data(), g_mid_);
+    for (std::size_t k = 0; k < g_mid_.size(); ++k) {
+      const int d = directions[k];
+      if (d == 0 || integrated_.armed(k) || sgn(g_start_[k]) == d || sgn(g_end_[k]) == d) continue;
+      if (sgn(g_mid_[k]) == d) {
+        fire_first_crossing(step, k, step.t_previous, mid);
+        continue;
+      }
+      // d g towards firing, at t = mid + u half, u = -1, 0, 1: a u^2 + b u + c.
+      const double a = 0.5 * d * (g_start_[k] + g_end_[k]) - d * g_mid_[k], b = 0.5 * d * (g_end_[k] - g_start_[k]);
+      if (!(a < 0.0)) continue;
+      const double u = -b / (2.0 * a);
+      if (!(std::abs(u) < 1.0)) continue;
+      const double peak = mid + u * half;
+      if (!(peak > step.t_previous && peak < step.t_step)) continue;
+      integrator_->interpolate(peak, y_probe_.data());
+      true_guards(peak, y_probe_.data(), g_probe_);
+      if (sgn(g_probe_[k]) == d) fire_first_crossing(step, k, step.t_previous, peak);
+    }
+    if (step.fired >= 0) integrator_->interpolate(step.t_event, y_event_.data());
+    g_start_ = g_end_;
+  }
+
+  // The output grid from the integrator's interpolant up to where the step
+  // (or its event) ended, the step's points asked in one call; a sample
+  // exactly at an event is its left limit. Then the loop moves there.
+  void sample(const Step& step) {
+    const bool fired = step.fired >= 0;
+    const double t_reached = fired ? step.t_event : step.t_step;
+    const double* state_reached = fired ? y_event_.data() : integrator_->state();
+    auto inside = step.before_step_end, reached = step.through_step_end;
+    if (fired) {  // the step ends at the event: scanned again up to it
+      for (inside = step.grid_left; inside != wanted_.end() && *inside < t_reached;) ++inside;
+      for (reached = inside; reached != wanted_.end() && *reached == t_reached;) ++reached;
+    }
+    if (inside > step.grid_left) {
+      const auto count = static_cast<std::size_t>(inside - step.grid_left);
+      // Grown, never shrunk: resizing down and up again zero-filled the rows
+      // each time.
+      if (grid_states_.size() < count * n_) grid_states_.resize(count * n_);
+      if (grid_contacts_.size() < count) grid_contacts_.resize(count);
+      integrator_->interpolate_many(&*step.grid_left, count, n_, grid_states_.data());
+      problem_.view_block(&*step.grid_left, grid_states_.data(), count, grid_contacts_.data());
+      observer_.record_block({count, n_, &*step.grid_left, grid_states_.data(), grid_contacts_.data()});
+    }
+    for (auto at = inside; at < reached; ++at) record(t_reached, state_reached);
+    if (reached > step.grid_left) steps_without_output_ = 0;
+    next_output_ = static_cast<std::size_t>(reached - wanted_.begin());
+    if (every_step_) record(t_reached, state_reached), steps_without_output_ = 0;
+    std::copy(state_reached, state_reached + n_, y_.begin());
+    t_ = t_reached;
+  }
+
+  void handle_event(const Step& step) {
+    const HybridProblem::Jump jump = problem_.fire(static_cast<std::size_t>(step.fired), t_, y_.data());
+    if (jump.logged) {
+      observer_.on_event(jump.event);
+      ++events_;
+    }
+    // Every guard that fires counts, kinks included: a kink crossed at a Zeno
+    // rate stalls a run as surely as a mode that chatters.
+    chatter_.note(t_, problem_.configuration_name(), steps_since_event_);
+    steps_since_event_ = 0;
+    if (!at_stop_time()) {
+      restart();
+      ++restarts_;
+    }
+  }
+
+  RunResult finish() {
+    RunResult result;
+    result.stats = integrator_->counters();
+    result.stats.events = events_;
+    result.stats.restarts = restarts_;
+    result.stats.root_evals += loop_root_evals_;
+    result.final_state = y_;
+    const HybridProblem::View last = problem_.view(t_, y_.data());
+    result.final_mode = last.mode;
+    result.final_velocity_m_per_s = last.velocity_m_per_s;
+    return result;
+  }
+
+  HybridProblem& problem_;
+  const StrategySettings& settings_;
+  Observer& observer_;
+  const std::size_t n_;
+  const double t_end_;
+  std::vector<double> discontinuities_;
+  ArmedRoots integrated_;
+  const std::unique_ptr<Integrator> integrator_;
+  std::vector<double> y_, y_event_, y_probe_, g_, g_probe_, g_start_, g_end_, g_mid_;
+  std::vector<double> grid_states_;  // a step's samples
+  std::vector<HybridProblem::View> grid_contacts_;
+  const std::vector<double>& wanted_;
+  const bool every_step_;
+  std::size_t next_output_ = 0;
+  double t_ = 0.0, stop_time_ = 0.0;
+  int segment_ = 0;
+  bool any_directed_ = false;  // a guard with a firing direction exists in this segment (kinks have none)
+  ChatterGuard chatter_;
+  long events_ = 0, restarts_ = 0, loop_root_evals_ = 0, steps_without_output_ = 0, total_steps_ = 0,
+       steps_since_event_ = 0;
+};
+
+}  // namespace
+
+RunResult run_event_driven(HybridProblem& problem, const Horizon& horizon, const StateLayout& layout,
+                           const IntegratorFactory& make_integrator, const StrategySettings& settings,
+                           Observer& observer) {
+  return EventLoop(problem, horizon, make_integrator, settings, observer).run(layout);
 }
 
 }  // namespace frictionlab
