@@ -373,3 +373,31 @@ TEST(EventDriven, WithoutStictionTheSlipAfterABreakAwayIsNotMistakenForAStop) {
     EXPECT_LT(max_position_difference(a, r.trajectory, fixed.trajectory), 1e-5) << method;
   }
 }
+
+// A speed of 1e-300 m/s where the run starts is a velocity zero within any
+// solver's time tolerance: CVODE and ARKODE stopped at the root without its
+// root information and the run failed ("root return without a root"). It is
+// the release from rest, one velocity zero earlier.
+TEST(EventDriven, ATinyInitialSpeedIsTheReleaseFromRest) {
+  const OscillatorParameters at_rest;
+  for (const char* method : {"event-cvode", "event-ida", "event-arkode", "switch-cvode"}) {
+    const auto reference = run(*make_strategy(method, tolerances(1e-10)), Oscillator(at_rest), 1e-3);
+    ASSERT_GE(reference.trajectory.events.size(), 6u);
+    for (double v0 : {1e-300, -1e-300}) {
+      OscillatorParameters p = at_rest;
+      p.initial_velocity_m_per_s = v0;
+      const auto r = run(*make_strategy(method, tolerances(1e-10)), Oscillator(p), 1e-3);
+      EXPECT_LT(max_position_difference(Oscillator(p), r.trajectory, reference.trajectory), 1e-9)
+          << method << " v0 = " << v0;
+      // The same turning points, after a first event at t = 0 where a speed
+      // away from the spring's pull turns.
+      const auto& events = r.trajectory.events;
+      ASSERT_GE(events.size(), reference.trajectory.events.size()) << method << " v0 = " << v0;
+      const std::size_t first = events.size() - reference.trajectory.events.size();
+      EXPECT_LE(first, 1u) << method << " v0 = " << v0;
+      if (first == 1) EXPECT_LT(events[0].t_s, 1e-12) << method;
+      for (std::size_t i = 0; i < reference.trajectory.events.size(); ++i)
+        EXPECT_NEAR(events[first + i].t_s, reference.trajectory.events[i].t_s, 1e-9) << method << " v0 = " << v0;
+    }
+  }
+}

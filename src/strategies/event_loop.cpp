@@ -321,14 +321,35 @@ class EventLoop {
     if (integrated_.any_armed()) locate_armed_guards(step);
     if (step.fired < 0 && step.stop != Integrator::Stop::root && any_directed_) locate_excursions(step);
     if (step.fired < 0 && step.stop == Integrator::Stop::root) {
-      const std::vector<std::size_t> found = integrator_->roots_found();
-      if (found.empty()) throw SolverError("root return without a root at t = " + std::to_string(step.t_step));
+      std::vector<std::size_t> found = integrator_->roots_found();
+      // A root within the package's time tolerance of the restart (a speed of
+      // 1e-300 m/s where the run starts) comes back without its root
+      // information: the guards that show their firing sign at the step's
+      // end are the ones that crossed.
+      if (found.empty()) found = guards_firing_at(step.t_step, integrator_->state());
+      if (found.empty()) {
+        std::ostringstream s;
+        s.precision(9);
+        s << "the integrator stopped at a root at t = " << step.t_step
+          << " s, but no guard had crossed zero there (" << problem_.configuration_name() << ")";
+        throw SolverError(s.str());
+      }
       step.fired = static_cast<long>(found.front());
       for (std::size_t k : found)
         if (problem_.guard_priority(k) > problem_.guard_priority(static_cast<std::size_t>(step.fired)))
           step.fired = static_cast<long>(k);
       std::copy(integrator_->state(), integrator_->state() + n_, y_event_.begin());
     }
+  }
+
+  // The directed guards that show their firing sign at t (state y).
+  std::vector<std::size_t> guards_firing_at(double t, const double* y) {
+    const std::vector<int>& directions = problem_.guard_directions();
+    true_guards(t, y, g_probe_);
+    std::vector<std::size_t> firing;
+    for (std::size_t k = 0; k < g_probe_.size(); ++k)
+      if (directions[k] != 0 && sgn(g_probe_[k]) == directions[k]) firing.push_back(k);
+    return firing;
   }
 
   void locate_armed_guards(Step& step) {
