@@ -464,3 +464,29 @@ TEST(Cli, SweepInputIsCheckedBeforeAnyWorkAndBlamesTheRightSystem) {
       << o.stderr_text;
   EXPECT_FALSE(std::filesystem::exists(dir + "/s.csv"));
 }
+
+// Every-step output (--dt-out 0) is bounded by --max-output-rows like any
+// grid: a fixed-step run's rows (its steps and its start) are counted before
+// it starts, an adaptive run's as it goes. Before, borello-fixed at 1e-6 s
+// wrote 600,002 lines under a limit of 1000, and at 1e-8 s filled the disk.
+TEST(Cli, EveryStepOutputIsBoundedByTheRowLimit) {
+  const std::string dir = temp("every_step_dir");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Outcome o = cli("simulate --method borello-fixed --step-s 1e-6 --dt-out 0 --max-output-rows 1000 --out " + dir +
+                  "/fixed.csv");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("600001 output rows"), std::string::npos) << o.stderr_text;
+  EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  o = cli("simulate --method event-cvode --dt-out 0 --max-output-rows 100 --out " + dir + "/adaptive.csv --stats " +
+          dir + "/adaptive.json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("--max-output-rows = 100 rows at t = "), std::string::npos) << o.stderr_text;
+  EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "no output and no temporary left";
+  // Within the limit it runs: every step's row, the start's included.
+  o = cli("simulate --method borello-fixed --step-s 1e-4 --dt-out 0 --max-output-rows 6001 --out " + dir +
+          "/fits.csv --stats " + dir + "/fits.json");
+  EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
+  EXPECT_EQ(line_count(read_file(dir + "/fits.csv")), 6002);  // the header and 6001 rows
+}

@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "frictionlab/io.hpp"
+#include "row_limit.hpp"
 
 namespace frictionlab {
 
@@ -34,8 +35,10 @@ RunOutcome execute_streaming(const RunSpec& spec, const FrictionSystem& system, 
                              std::ostream* csv) {
   check_output_size(spec, system.t_end_s());
   StreamingObserver observer(output_grid(system.t_end_s(), spec.dt_out_s), csv);
+  RowLimitedObserver limited(observer, spec.max_output_rows);
   const auto start = std::chrono::steady_clock::now();
-  RunResult result = strategy.run(system, observer);
+  RunResult result =
+      strategy.run(system, spec.dt_out_s == 0.0 ? static_cast<Observer&>(limited) : static_cast<Observer&>(observer));
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {std::move(result), std::move(observer.kept), wall_s};
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "frictionlab/parameter_table.hpp"
+#include "row_limit.hpp"
 
 namespace frictionlab {
 
@@ -34,7 +35,18 @@ void check_output_size(const RunSpec& spec, double t_end_s) {
     throw InputError("--dt-out: must be >= 0 (0 = every step) and finite");
   if (!(spec.max_output_rows >= 1.0))
     throw InputError("--max-output-rows is out of range; allowed: >= 1");
-  if (spec.dt_out_s == 0.0) return;  // every step: bounded by the step count
+  if (spec.dt_out_s == 0.0) {
+    // Every step: a fixed-step run's rows are its steps and its start; an
+    // adaptive run's are counted as it goes (RowLimitedObserver).
+    if (method_info(spec.method).family != MethodFamily::fixed_step) return;
+    const double rows = fixed_step_count(t_end_s, spec.settings.step_s, spec.settings.max_work_steps) + 1.0;
+    if (rows <= spec.max_output_rows) return;
+    std::ostringstream s;
+    s << "--dt-out = 0 (every step) gives " << rows << " output rows at --step-s = " << spec.settings.step_s
+      << " over t_end_s = " << t_end_s << " s; allowed: at most --max-output-rows = " << spec.max_output_rows
+      << " (raise it, or choose a --dt-out grid)";
+    throw InputError(s.str());
+  }
   const double rows = std::floor(t_end_s / spec.dt_out_s) + 2.0;
   if (!(rows <= spec.max_output_rows)) {
     std::ostringstream s;
@@ -48,8 +60,10 @@ void check_output_size(const RunSpec& spec, double t_end_s) {
 RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy) {
   check_output_size(spec, system.t_end_s());
   TrajectoryRecorder trajectory(output_grid(system.t_end_s(), spec.dt_out_s));
+  RowLimitedObserver limited(trajectory, spec.max_output_rows);
+  Observer& observer = spec.dt_out_s == 0.0 ? static_cast<Observer&>(limited) : trajectory;
   const auto start = std::chrono::steady_clock::now();
-  RunResult result = strategy.run(system, trajectory);
+  RunResult result = strategy.run(system, observer);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {std::move(result), std::move(trajectory), wall_s};
 }
