@@ -490,3 +490,14 @@ TEST(Cli, EveryStepOutputIsBoundedByTheRowLimit) {
   EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
   EXPECT_EQ(line_count(read_file(dir + "/fits.csv")), 6002);  // the header and 6001 rows
 }
+
+// An empty path given to --out or --stats is refused, as sweep refuses it; it
+// was taken for "no file" (the trajectory went nowhere, the summary to stdout).
+TEST(Cli, AnEmptyOutputPathIsRefusedNotTakenForNone) {
+  for (const char* option : {"--out", "--stats"}) {
+    const Outcome o = cli(std::string("simulate ") + option + " ''");
+    EXPECT_EQ(o.exit_code, 2) << option;
+    EXPECT_NE(o.stderr_text.find(std::string(option) + ": the path is empty"), std::string::npos) << o.stderr_text;
+    EXPECT_TRUE(o.stdout_text.empty()) << option << ": nothing written";
+  }
+}

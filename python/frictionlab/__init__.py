@@ -13,6 +13,7 @@ ValueError naming the field; a solver failure raises RuntimeError.
 """
 import io
 import json
+import math
 import os
 from dataclasses import dataclass
 
@@ -39,11 +40,20 @@ def _text(value):
     return str(value)
 
 
-def _split(options, is_setting):
+def _split(options, is_setting, takes_list=lambda name: False):
+    """Settings and parameters as the command line spells them; a list only
+    where the option is a list (a one-element list is not a number)."""
     settings, parameters = [], []
     for name, value in options.items():
-        (settings if is_setting(name) else parameters).append((name, _text(value)))
+        setting = is_setting(name)
+        if isinstance(value, (list, tuple)) and not (setting and takes_list(name)):
+            raise InputError(f"{name}: a list ({value!r}) where one value is expected")
+        (settings if setting else parameters).append((name, _text(value)))
     return settings, parameters
+
+
+_FIGURE3_LISTS = {"masses", "step_s"}
+_SWEEP_SCALARS = {"config", "repeats", "repeat_budget_s", "jobs", "cache", "max_work_steps"}
 
 
 @dataclass
@@ -74,7 +84,8 @@ def simulate(**options):
 
 def figure3(**options):
     """The Figure 3 experiment: frictionlab figure3 (without the PNG)."""
-    positions, traces, summary = _core.figure3(*_split(options, _core.is_figure3_setting))
+    positions, traces, summary = _core.figure3(
+        *_split(options, _core.is_figure3_setting, lambda name: name in _FIGURE3_LISTS))
     return Figure3(pd.read_csv(io.StringIO(positions)), pd.read_csv(io.StringIO(traces)), json.loads(summary))
 
 
@@ -84,7 +95,7 @@ def sweep(journal=None, resume=False, **options):
     journal: a file each finished row is appended to as it finishes (removed once the sweep is whole);
     resume: take the rows a journal of the same sweep holds (the command line's FILE.csv.partial) and
     run only the rest."""
-    settings, parameters = _split(options, _core.is_sweep_setting)
+    settings, parameters = _split(options, _core.is_sweep_setting, lambda name: name not in _SWEEP_SCALARS)
     rows, summary = _core.sweep(settings, parameters, os.cpu_count() or 1, "" if journal is None else str(journal),
                                 bool(resume))
     return Sweep(pd.read_csv(io.StringIO(rows), keep_default_na=True), json.loads(summary))
@@ -108,6 +119,17 @@ def methods():
 def inputs(times, **options):
     """The actuator's command and load L(t) (the load without its stiffness term) at the given times,
     for the same options simulate() takes (a scenario, parameters)."""
-    times = [float(t) for t in times]
+    if isinstance(times, (str, bytes)):
+        raise InputError(f"times: {times!r} is not a sequence of times in s")
+    values = []
+    for i, t in enumerate(times):
+        try:
+            value = float(t)
+        except (TypeError, ValueError):
+            raise InputError(f"times[{i}]: {t!r} is not a number (a time in s)") from None
+        if not math.isfinite(value):
+            raise InputError(f"times[{i}] = {value} is out of range; allowed: finite")
+        values.append(value)
+    times = values
     command, load = _core.inputs(*_split(options, _core.is_run_setting), times)
     return pd.DataFrame({"t_s": times, "command_m": command, "load_N": load})

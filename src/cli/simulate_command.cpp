@@ -48,13 +48,17 @@ void add_simulate_command(CLI::App& root, int& status) {
   c.flag("--dq-jacobian", *dq, "event-ida: difference-quotient Jacobian instead of the analytic one");
   c.parameter_assignments("set a parameter (repeatable; 'frictionlab parameters' lists them)");
   auto out_path = std::make_shared<std::string>(), stats_path = std::make_shared<std::string>();
-  c.text("--out", *out_path, "FILE.csv", "trajectory on the output grid");
-  c.text("--stats", *stats_path, "FILE.json", "run summary (printed to stdout when not given)");
+  CLI::Option* out_option = c.text("--out", *out_path, "FILE.csv", "trajectory on the output grid");
+  CLI::Option* stats_option =
+      c.text("--stats", *stats_path, "FILE.json", "run summary (printed to stdout when not given)");
   c.method_parameters();
   c.app().footer("\n" + methods_help() + "\n" + scenarios_help());
 
-  c.app().callback([command, dq, out_path, stats_path, &status] {
+  c.app().callback([command, dq, out_path, stats_path, out_option, stats_option, &status] {
     command->check_unknown();
+    // An empty path given is a mistake, not "no file" (as sweep says).
+    if (out_option->count() > 0 && out_path->empty()) throw InputError("--out: the path is empty");
+    if (stats_option->count() > 0 && stats_path->empty()) throw InputError("--stats: the path is empty");
     RunOptions settings = command->settings();
     if (*dq) settings.emplace_back("dq_jacobian", "true");
     const RunSpec spec = run_spec_from_options(settings, command->parameters());

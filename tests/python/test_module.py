@@ -122,3 +122,24 @@ def test_parameters_and_scenarios_are_the_command_lines():
     assert list(frictionlab.parameters().name) == listed
     assert frictionlab.parameters().set_index("name").loc["jack_mass_kg", "default"] == "1"
     assert [s["name"] for s in frictionlab.scenarios()][:2] == ["figure3-step", "sine-tracking"]
+
+
+def test_a_one_element_list_is_not_taken_for_a_number():
+    for keywords in ({"rtol": [1e-3]}, {"jack_mass_kg": [5]}, {"method": ("event-cvode",)}):
+        with pytest.raises(ValueError, match=list(keywords)[0] + ": a list"):
+            frictionlab.simulate(**keywords)
+    with pytest.raises(ValueError, match="rtol: a list"):
+        frictionlab.figure3(rtol=[1e-8], masses=[1])
+    # Where the option is a list, a list is what it takes.
+    assert len(frictionlab.figure3(masses=[1], step_s=[1e-5]).positions) > 0
+
+
+def test_inputs_refuses_times_that_are_not_finite_numbers_naming_the_entry():
+    with pytest.raises(ValueError, match=r"times\[1\] = nan is out of range; allowed: finite"):
+        frictionlab.inputs([0, float("nan"), 1])
+    with pytest.raises(ValueError, match=r"times\[1\] = inf"):
+        frictionlab.inputs([0, float("inf")])
+    with pytest.raises(ValueError, match=r"times\[0\]: 'abc' is not a number"):
+        frictionlab.inputs(["abc"])
+    with pytest.raises(ValueError, match="times: 'abc' is not a sequence"):
+        frictionlab.inputs("abc")
