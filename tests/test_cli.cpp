@@ -501,3 +501,37 @@ TEST(Cli, AnEmptyOutputPathIsRefusedNotTakenForNone) {
     EXPECT_TRUE(o.stdout_text.empty()) << option << ": nothing written";
   }
 }
+
+// A journal path that is not a regular file is refused at once, in one line:
+// a FIFO blocked --resume for ever, a folder drew a false "is replaced" note
+// before its error. A journal saved with CRLF line ends is refused in one
+// line too (its CR shown escaped, not printed).
+TEST(Cli, AJournalThatIsNoRegularFileOrHasCrlfIsRefusedInOneLine) {
+  const std::string dir = temp("odd_journal_dir");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string sweep = "sweep --systems oscillator --methods borello-fixed --steps 1e-5 --masses 1 --repeats 1"
+                            " --jobs 1 --out " + dir + "/s.csv";
+  ASSERT_EQ(std::system(("mkfifo " + dir + "/s.csv.partial").c_str()), 0);
+  for (const char* resume : {" --resume", ""}) {
+    const Outcome o = run_shell("timeout 20 " + std::string(FRICTIONLAB_CLI) + " " + sweep + resume, temp("e.txt"));
+    EXPECT_EQ(o.exit_code, 2) << resume << ": " << o.stderr_text;
+    EXPECT_NE(o.stderr_text.find("is not a regular file"), std::string::npos) << o.stderr_text;
+    EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  }
+  std::filesystem::remove(dir + "/s.csv.partial");
+  std::filesystem::create_directories(dir + "/s.csv.partial");
+  Outcome o = cli(sweep);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.stderr_text.find("is replaced"), std::string::npos) << o.stderr_text;
+  EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  std::filesystem::remove_all(dir + "/s.csv.partial");
+  // A whole run's journal, as if saved with CRLF line ends, resumed.
+  const std::string journal = dir + "/s.csv.partial";
+  std::ofstream(journal) << "frictionlab sweep journal v2 0 1 cases\r\n0\tok\t0\toscillator\r\n";
+  o = cli(sweep + " --resume");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
+  EXPECT_EQ(o.stderr_text.find('\r'), std::string::npos) << "the CR shown escaped";
+  EXPECT_NE(o.stderr_text.find("\\x0d"), std::string::npos) << o.stderr_text;
+}

@@ -39,6 +39,25 @@ bool status_named(const std::string& text, RunStatus& status) {
   return false;
 }
 
+// Text from a journal as a one-line message shows it: control characters
+// (a CR, a NUL) escaped, at most `longest` characters.
+std::string shown(const std::string& text, std::size_t longest) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < longest; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char digits[] = "0123456789abcdef";
+      out += "\\x";
+      out += digits[c >> 4];
+      out += digits[c & 15];
+    }
+  }
+  if (text.size() > longest) out += "...";
+  return out;
+}
+
 // A journal line's checksum: of its index, status and CSV line, as written.
 std::string line_checksum(const std::string& index, const std::string& status, const std::string& csv_line) {
   std::ostringstream s;
@@ -108,12 +127,12 @@ std::string journal_line_problem(const std::string& line, const std::vector<Swee
   csv_line = line.substr(at);
   const std::string& index_text = parts[0];
   if (index_text.empty() || index_text.size() > 18 || index_text.find_first_not_of("0123456789") != std::string::npos)
-    return "its index '" + index_text.substr(0, 40) + "' is not a case number";
+    return "its index '" + shown(index_text, 40) + "' is not a case number";
   index = std::stoull(index_text);
   if (index >= cases.size())
     return "its case " + index_text + " is not one of this sweep's " + std::to_string(cases.size());
   if (done[index]) return "case " + index_text + " appears a second time";
-  if (!status_named(parts[1], status)) return "its status '" + parts[1].substr(0, 40) + "' is not a status";
+  if (!status_named(parts[1], status)) return "its status '" + shown(parts[1], 40) + "' is not a status";
   if (parts[2] != line_checksum(index_text, parts[1], csv_line))
     return "its checksum does not match its contents (the line was changed or damaged)";
 
@@ -134,7 +153,7 @@ std::string journal_line_problem(const std::string& line, const std::vector<Swee
            std::to_string(columns.size());
   for (std::size_t c = 0; c < columns.size(); ++c) {
     const std::string& field = fields[c];
-    const std::string named = std::string("column ") + columns[c].name + " ('" + field.substr(0, 40) + "')";
+    const std::string named = std::string("column ") + columns[c].name + " ('" + shown(field, 40) + "')";
     switch (columns[c].kind) {
       case SweepColumnKind::identity:
       case SweepColumnKind::status:
@@ -162,6 +181,11 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
     : path_(path) {
   const std::string header = sweep_fingerprint(cases, cache);
   bool appending = false;
+  std::error_code status_error;
+  const auto status = std::filesystem::status(path, status_error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError("the sweep journal '" + path +
+                     "' is not a regular file (a folder, a FIFO or a device); move it away or choose another path");
   if (resume) {
     std::ifstream in(path);
     std::string first;
@@ -170,7 +194,7 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
     if (in && std::getline(in, first) && !in.eof()) {
       if (first != header)
         throw InputError("--resume: '" + path + "' is the journal of another sweep (other cases or settings: '" +
-                         first.substr(0, 200) + "', this one is '" + header +
+                         shown(first, 200) + "', this one is '" + header +
                          "'); run without --resume to start again");
       // Lines "index<TAB>status<TAB>checksum<TAB>CSV line". A line cut short
       // by the interruption (the last one, without its newline) is dropped,
