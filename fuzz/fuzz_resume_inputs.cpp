@@ -73,8 +73,14 @@ void try_journal(const std::string& body) {
   } catch (const InputError&) {
     return;
   }
-  for (std::size_t i = 0; i < cases.size(); ++i)
-    if (done[i] && columns_of(rows[i].csv_line) != sweep_csv_columns().size()) __builtin_trap();
+  // Every row taken is a whole row, and exactly a line of the input as the
+  // journal writes it (its index, status and checksum included).
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (!done[i]) continue;
+    if (columns_of(rows[i].csv_line) != sweep_csv_columns().size()) __builtin_trap();
+    const std::string line = journal_line(i, rows[i].status, rows[i].csv_line);
+    if (("\n" + body).find("\n" + line + "\n") == std::string::npos) __builtin_trap();
+  }
 }
 
 void try_table(const std::string& body) {

@@ -350,10 +350,15 @@ TEST(Cli, AnInterruptedSweepFinishesWithResumeAndGivesTheRowsOfAnUninterruptedOn
   // refused naming its line (it reached the "whole" CSV as a row before); the
   // journal is kept as it was and nothing is written.
   const std::string kept = read_file(journal);
-  std::ofstream(journal, std::ios::app) << "\n71\tok\toscillator,short,row\n";
+  const std::string whole_lines = kept.substr(0, kept.rfind('\n') + 1);  // without the cut-short line
+  const long line_of_bad_row = std::count(whole_lines.begin(), whole_lines.end(), '\n') + 1;
+  std::ofstream(journal, std::ios::trunc) << whole_lines << "71\tok\toscillator,short,row\n";
   o = cli(sweep.substr(std::string(FRICTIONLAB_CLI).size() + 1) + " --resume --out " + dir + "/cut.csv");
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_NE(o.stderr_text.find("cut.csv.partial', line "), std::string::npos) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("cut.csv.partial', line " + std::to_string(line_of_bad_row) +
+                               ", is not a row of this sweep: not 'index<TAB>status<TAB>checksum<TAB>CSV row'"),
+            std::string::npos)
+      << o.stderr_text;
   EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
   EXPECT_FALSE(exists(dir + "/cut.csv"));
   std::ofstream(journal, std::ios::trunc) << kept;
@@ -419,7 +424,7 @@ TEST(Cli, AMisspeltOptionGetsTheNearestKnownOneAndHelpShowsTheDefaults) {
   EXPECT_NE(o.stderr_text.find("--rtol"), std::string::npos) << o.stderr_text;
   const Outcome help = cli("simulate --help");
   EXPECT_NE(help.stdout_text.find("--step-s SECONDS=1e-5"), std::string::npos) << help.stdout_text;
-  EXPECT_NE(help.stdout_text.find("--karnopp-band V=0.0001"), std::string::npos);
+  EXPECT_NE(help.stdout_text.find("--karnopp-band V=1e-4"), std::string::npos);
   EXPECT_EQ(cli("").exit_code, 2);
   EXPECT_EQ(cli("frobnicate").exit_code, 2);
 }

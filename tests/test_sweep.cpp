@@ -361,7 +361,7 @@ TEST(SweepJournal, ALineThatIsNotAnIntactRowOfThisSweepRefusesTheJournalNamingIt
       {"its checksum does not match", {header, s.lines[1].substr(0, 80), s.lines[1].substr(80)}},  // a newline inside
       {"its checksum does not match", {header, s.lines[1] + std::string(3, '\0')}},
       {"not 'index<TAB>status", {header, huge}},
-      {"", {header, random_bytes}},
+      {"is not a row of this sweep", {header, random_bytes}},
       {"is not a case number", {header, "-1\tok\t0\t" + row}},
       {"is not one of this sweep's 3", {header, forged(3, row)}},
       {"appears a second time", {header, s.lines[1], s.lines[1]}},
@@ -373,7 +373,7 @@ TEST(SweepJournal, ALineThatIsNotAnIntactRowOfThisSweepRefusesTheJournalNamingIt
       {"is not case", {header, forged(index == 0 ? 1 : 0, row)}},  // another case's row
       {"column status", {header, journal_line(index, status == "unstable" ? RunStatus::ok : RunStatus::unstable, row)}},
       {"column err_linf_m ('abc') is not a number", {header, forged(index, column_replaced(11, "abc"))}},
-      {"column err_linf_m ('1e999') is not a number", {header, forged(index, column_replaced(11, "1e999"))}},
+      {"column err_linf_m ('1e') is not a number", {header, forged(index, column_replaced(11, "1e"))}},
       {"column steps ('-5') is not a count", {header, forged(index, column_replaced(26, "-5"))}},
       {"column steps ('2.5') is not a count", {header, forged(index, column_replaced(26, "2.5"))}},
       {"a quote inside the unquoted field", {header, forged(index, column_replaced(12, "1\"2"))}},
@@ -404,4 +404,63 @@ TEST(SweepJournal, ALineThatIsNotAnIntactRowOfThisSweepRefusesTheJournalNamingIt
     out << header;
   }
   EXPECT_NO_THROW(run_sweep(s.config, nullptr));
+}
+
+// A cache folder the sweep cannot write in is refused before any work (every
+// row became reference_failure); a cache entry with a folder in its place is
+// passed over, the reference computed as without a cache (every case failed).
+TEST(SweepCache, AnUnwritableFolderIsRefusedAndAnEntryThatIsAFolderIsPassedOver) {
+  SweepConfig c = small_oscillator_sweep();
+  c.methods = {"event-cvode"};
+  c.ladders["rtol"] = {1e-6};
+  c.cache_dir = "/proc/self";
+  EXPECT_THROW(run_sweep(c, nullptr), InputError);
+  c.cache_dir = frictionlab::testing::temp("cache");
+  std::filesystem::remove_all(c.cache_dir);
+  run_sweep(c, nullptr);  // fills the cache
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(c.cache_dir)) {
+    std::filesystem::remove(entry.path());
+    std::filesystem::create_directory(entry.path());
+    ++entries;
+  }
+  ASSERT_EQ(entries, 1u);
+  const SweepResult again = run_sweep(c, nullptr);
+  ASSERT_EQ(again.rows.size(), 1u);
+  EXPECT_EQ(again.rows[0].status, RunStatus::ok) << again.rows[0].status_detail;
+  std::filesystem::remove_all(c.cache_dir);
+}
+
+// What the writer writes, the journal takes back: a failure's detail with
+// commas and quotes, and numbers its 10 digits round to a subnormal or past
+// the largest double (strtod says ERANGE for both).
+TEST(SweepJournal, EveryRowTheWriterWritesIsResumed) {
+  const JournalledSweep s = journalled_sweep();
+  ASSERT_EQ(s.lines.size(), 4u);
+  const std::size_t index = std::stoul(s.lines[1]);
+  const std::vector<SweepCase> cases = plan_sweep(s.config).cases;
+  SweepRow failed;
+  failed.sweep_case = cases.at(index);
+  failed.status = RunStatus::solver_failure;
+  failed.status_detail = "CVode failed with CV_CONV_FAILURE (-4) at t = 0.1 s: \"a\", b, c" + std::string(5000, 'x');
+  SweepRow odd;
+  odd.sweep_case = cases.at(index);
+  odd.status = RunStatus::ok;
+  odd.err_linf_m = 1e-310;
+  odd.err_rms_m = 1.7976931348623157e308;
+  odd.stiffness_ratio = INFINITY;
+  for (const SweepRow& row : {failed, odd}) {
+    std::ostringstream written;
+    write_sweep_csv_row(written, row);
+    std::string csv = written.str();
+    csv.pop_back();
+    {
+      std::ofstream out(s.config.journal_path, std::ios::trunc);
+      out << s.lines[0] << '\n' << journal_line(index, row.status, csv) << '\n';
+    }
+    SweepResult resumed;
+    ASSERT_NO_THROW(resumed = run_sweep(s.config, nullptr)) << csv.substr(0, 200);
+    EXPECT_EQ(resumed.rows.at(index).csv_line, csv);
+    EXPECT_EQ(resumed.rows.at(index).status, row.status);
+  }
 }

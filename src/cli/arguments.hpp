@@ -96,9 +96,7 @@ class Command {
       for (const MethodParameter& p : m.parameters) {
         std::ostringstream d;
         d << m.name << ": " << p.meaning << " (" << p.name << ")";
-        std::ostringstream value;
-        value << p.default_value;
-        add(p.name, p.option, "V", d.str(), value.str());
+        add(p.name, p.option, "V", d.str(), help_number(p.default_value));
       }
   }
   // --set NAME=VALUE, repeatable.

@@ -78,7 +78,7 @@ std::vector<Figure3Curve> run_figure3(const Figure3Spec& spec,
     for (double value : spec.overlay_steps_s) {
       StrategySettings s = spec.settings;
       if (knob.name == "step_s") s.step_s = value;
-      else s.rtol = s.atol = value;
+      else s.rtol = value, s.atol = default_atol_fraction(value);  // as --rtol alone sets it
       add_set("overlay_" + knob.label + number_text(value) + "_", spec.overlay_method, s, true);
     }
   }

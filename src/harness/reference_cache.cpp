@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "frictionlab/atomic_file.hpp"
+#include "frictionlab/parameters.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
 #include "parameters_json.hpp"
@@ -50,6 +52,21 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 }
 
 }  // namespace
+
+ReferenceCache::ReferenceCache(double reference_rtol, std::string directory)
+    : rtol_(reference_rtol), directory_(std::move(directory)) {
+  if (directory_.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (!std::filesystem::is_directory(directory_, ec))
+    throw InputError("--cache '" + directory_ + "': not a folder that can be made (" +
+                     (ec ? ec.message() : std::string("a file is in the way")) + ")");
+  // Permissions do not say it (root passes them; /proc/self takes no files).
+  const std::string probe = directory_ + "/.frictionlab-write-test-" + std::to_string(::getpid());
+  const bool writable = static_cast<bool>(std::ofstream(probe) << "");
+  std::filesystem::remove(probe, ec);
+  if (!writable) throw InputError("--cache '" + directory_ + "': cannot write in this folder");
+}
 
 std::string ReferenceCache::key_of(const RunSpec& spec) const {
   nlohmann::json key = {{"version", kVersion},
@@ -184,7 +201,12 @@ std::shared_ptr<const Reference> ReferenceCache::get(const RunSpec& spec) {
   if (!owner) return future.get();  // another case computes it; wait for it
   std::ostringstream name;
   name << std::hex << fnv1a(key);
-  const std::string path = directory_.empty() ? "" : directory_ + "/reference-" + name.str() + ".json";
+  std::string path = directory_.empty() ? "" : directory_ + "/reference-" + name.str() + ".json";
+  // An entry that is not a regular file (a folder in its place) is neither
+  // read nor written: the reference is computed as if there were no cache.
+  std::error_code status_error;
+  const auto status = std::filesystem::status(path, status_error);
+  if (!path.empty() && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) path.clear();
   try {
     if (!path.empty())
       if (auto reference = stored_reference(path, key)) {

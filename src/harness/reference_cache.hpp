@@ -29,8 +29,9 @@ struct Reference {
 
 class ReferenceCache {
  public:
-  ReferenceCache(double reference_rtol, std::string directory)
-      : rtol_(reference_rtol), directory_(std::move(directory)) {}
+  // A directory given must be (or be made) a folder this process can write
+  // in: checked here, before any work, by writing a file there (InputError).
+  ReferenceCache(double reference_rtol, std::string directory);
   // The reference of the spec's system and model (its method and accuracy are ignored).
   std::shared_ptr<const Reference> get(const RunSpec& spec);
   // Specs with the same key share one reference.

@@ -1,6 +1,5 @@
 #include "sweep_journal.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -100,10 +99,12 @@ bool is_number(const std::string& text) {
   if (text.empty()) return true;  // not measured
   if (text == "inf" || text == "-inf") return true;
   if (text.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
+  // Whatever the writer's 10 digits read back as, a subnormal (ERANGE) or a
+  // value rounded past the largest double included: the checksum, not the
+  // range, tells a changed number.
   char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
+  std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
 }
 
 bool is_count(const std::string& text) {
@@ -160,7 +161,6 @@ std::string journal_line_problem(const std::string& line, const std::vector<Swee
         if (field != expected[c]) return named + " is not case " + index_text + "'s ('" + expected[c] + "')";
         break;
       case SweepColumnKind::text:
-        if (field.size() > 4096) return std::string("column ") + columns[c].name + " is longer than 4096 characters";
         if (field.find('\0') != std::string::npos) return std::string("column ") + columns[c].name + " holds a NUL";
         break;
       case SweepColumnKind::number:

@@ -6,7 +6,8 @@
 // SUNDIALS 7 removed or changed are made here and only here (the context's
 // creation: SUNContext_Create(SUN_COMM_NULL, ...) in 7; the error handlers:
 // SUNContext_PushErrHandler in 7, replacing the packages' *SetErrHandlerFn),
-// so a port to 7 is this file and its .cpp.
+// so a port to 7 is this file and its .cpp (and bench/baselines/bare_cvode_loop.cpp,
+// the hand-written CVODE program the benchmarks compare against).
 #pragma once
 
 #include <memory>
@@ -25,7 +26,7 @@ namespace frictionlab::sundials {
 enum class Package { cvode, ida, arkode, other };
 
 // Throws SolverError when flag < 0 (SUNDIALS' convention for failure); detail,
-// when given, is SUNDIALS' own explanation (see capture_error).
+// when given, is SUNDIALS' own explanation (see capture_errors).
 void check(int flag, const char* function, Package package, double t_s, const std::string* detail = nullptr);
 
 // Has the package keep its last error message in *last_message instead of
