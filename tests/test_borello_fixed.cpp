@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
@@ -175,4 +176,28 @@ TEST(BorelloFixed, SecondOrderApproachesFirstOrderAsTheMassVanishes) {
     EXPECT_GT(gap, previous) << "mass " << mass;
     previous = gap;
   }
+}
+
+// Forward Euler multiplies an undamped mode's amplitude by sqrt(1 + (h w)^2)
+// a step, at any step: on the undamped 1 kg, 1e4 N/m oscillator at h = 1e-3 s
+// the spring mode grows by ln(1.005) / 1e-3 = 4.975 per second, 12 times over
+// the run, and the scheme's answer never came to rest, silently. It says so
+// now (and the run is not filed beyond a stability bound: there is none).
+TEST(BorelloFixed, ForwardEulerSaysHowFastItGrowsAnUndampedMode) {
+  OscillatorParameters p;  // c = 0
+  const double omega = std::sqrt(p.stiffness_N_per_m / p.mass_kg), h = 1e-3;
+  const auto coarse = run(*borello_fixed(h), Oscillator(p), 1e-3);
+  ASSERT_EQ(coarse.result.warnings.size(), 1u);
+  const std::string& warning = coarse.result.warnings.front();
+  EXPECT_NE(warning.find("grows the undamped slip mode"), std::string::npos) << warning;
+  std::ostringstream rate;
+  rate.precision(4);
+  rate << std::log(std::sqrt(1.0 + h * h * omega * omega)) / h << " per second";  // 4.975
+  EXPECT_NE(warning.find(rate.str()), std::string::npos) << warning;
+  EXPECT_FALSE(coarse.result.beyond_stability_bound);
+  // Under 1 % over the run (h = 1e-6 s: 0.25 %): nothing to say.
+  EXPECT_TRUE(run(*borello_fixed(1e-6), Oscillator(p), 1e-3).result.warnings.empty());
+  // Damped, the mode decays in the model and within its bound in the scheme.
+  p.damping_N_s_per_m = 5.0;
+  EXPECT_TRUE(run(*borello_fixed(1e-5), Oscillator(p), 1e-3).result.warnings.empty());
 }

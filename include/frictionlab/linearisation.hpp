@@ -43,4 +43,15 @@ struct StepBound {
 // model either and are not counted.
 StepBound explicit_euler_step_bound(const Eigen::MatrixXd& jacobian);
 
+// Forward Euler multiplies an undamped oscillating mode (Re lambda = 0 to a
+// relative 1e-6, Im lambda != 0) by |1 + h lambda| = sqrt(1 + h^2 |lambda|^2)
+// every step, at any step: the model keeps its amplitude, the scheme grows it.
+// The fastest such growth, ln|1 + h lambda| / h per second, and its
+// eigenvalue (0 and 0 where there is no such mode).
+struct StepGrowth {
+  double per_s;
+  std::complex<double> eigenvalue;
+};
+StepGrowth explicit_euler_growth_of_undamped_modes(const Eigen::MatrixXd& jacobian, double step_s);
+
 }  // namespace frictionlab

@@ -64,4 +64,16 @@ StepBound explicit_euler_step_bound(const Eigen::MatrixXd& jacobian) {
   return bound;
 }
 
+StepGrowth explicit_euler_growth_of_undamped_modes(const Eigen::MatrixXd& jacobian, double step_s) {
+  StepGrowth fastest{0.0, {0.0, 0.0}};
+  const Eigen::VectorXcd eigenvalues = jacobian.eigenvalues();
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+    const std::complex<double> lambda = eigenvalues(i);
+    if (std::abs(lambda.real()) > 1e-6 * std::abs(lambda) || lambda.imag() == 0.0) continue;
+    const double per_s = std::log(std::abs(1.0 + step_s * lambda)) / step_s;
+    if (per_s > fastest.per_s) fastest = {per_s, lambda};
+  }
+  return fastest;
+}
+
 }  // namespace frictionlab

@@ -16,20 +16,32 @@ const char* transition_cause(FrictionMode from, bool stopped_at_stroke_end) {
   return from == FrictionMode::stuck ? "breakaway" : "velocity_zero";
 }
 
-std::string stability_warning(const FrictionSystem& system, double step_s) {
+StabilityWarning stability_warning(const FrictionSystem& system, double step_s) {
   std::vector<double> y(system.state_size());
   system.initial_state(y.data());
-  const StepBound bound = explicit_euler_step_bound(slip_jacobian(system, {0.0, 0}, y.data()));
-  if (!(step_s > bound.max_step_s)) return "";
+  const Eigen::MatrixXd jacobian = slip_jacobian(system, {0.0, 0}, y.data());
+  const StepBound bound = explicit_euler_step_bound(jacobian);
   std::ostringstream s;
   s.precision(4);
+  if (!(step_s > bound.max_step_s)) {
+    // Within the bound of the decaying modes, an undamped one still grows:
+    // said where it grows by more than 1 % over the run.
+    const StepGrowth growth = explicit_euler_growth_of_undamped_modes(jacobian, step_s);
+    if (!(growth.per_s * system.t_end_s() > std::log(1.01))) return {};
+    s << "step_s = " << step_s << ": forward Euler grows the undamped slip mode (eigenvalue "
+      << growth.eigenvalue.real() << (growth.eigenvalue.imag() < 0 ? "" : "+") << growth.eigenvalue.imag()
+      << "i) by " << growth.per_s << " per second, a factor " << std::exp(growth.per_s * system.t_end_s())
+      << " over t_end_s = " << system.t_end_s()
+      << " s, at any step (a smaller step slows it): the result may be an artefact";
+    return {s.str(), false};
+  }
   s << "step_s = " << step_s << " exceeds the forward-Euler stability bound " << bound.max_step_s
     << " s of the slip-mode linearisation (eigenvalue " << bound.limiting_eigenvalue.real()
     << (bound.limiting_eigenvalue.imag() < 0 ? "" : "+") << bound.limiting_eigenvalue.imag() << "i";
   if (system.has_inertia() && system.equivalent_damping_N_s_per_m() > 0)
     s << "; about 2M/Ceq = " << 2.0 * system.mass_kg() / system.equivalent_damping_N_s_per_m() << " s";
   s << "): the run follows the paper's algorithm regardless and its result may be an artefact";
-  return s.str();
+  return {s.str(), true};
 }
 
 std::vector<long> corner_steps(const FrictionSystem& system, double step_s, double steps_needed) {

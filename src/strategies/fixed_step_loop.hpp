@@ -104,7 +104,14 @@ class FixedStepScheme {
 
 namespace fixed_step {
 const char* transition_cause(FrictionMode from, bool stopped_at_stroke_end);
-std::string stability_warning(const FrictionSystem& system, double step_s);
+// What forward Euler at this step does to the slip mode: beyond the decaying
+// modes' bound (the run may diverge), or growing an undamped mode (it gains
+// amplitude at any step; the run is not beyond a bound); empty text if neither.
+struct StabilityWarning {
+  std::string text;
+  bool beyond_bound = false;
+};
+StabilityWarning stability_warning(const FrictionSystem& system, double step_s);
 // The step index from which each input corner applies.
 std::vector<long> corner_steps(const FrictionSystem& system, double step_s, double steps_needed);
 SolverError non_finite_state(const StateLayout& layout, std::size_t i, double t_s, double value,
@@ -122,10 +129,12 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
   layout.names.insert(layout.names.end(), owned.begin(), owned.end());
   observer.begin(layout);
   RunResult result;
-  if (auto warning = scheme.explicit_update() ? fixed_step::stability_warning(system, step_s) : ""; !warning.empty()) {
-    result.warnings.push_back(warning);
-    result.beyond_stability_bound = true;
-  }
+  if (scheme.explicit_update())
+    if (const fixed_step::StabilityWarning warning = fixed_step::stability_warning(system, step_s);
+        !warning.text.empty()) {
+      result.warnings.push_back(warning.text);
+      result.beyond_stability_bound = warning.beyond_bound;
+    }
 
   const bool second_order = system.has_inertia();
   const std::size_t n = Size != 0 ? Size : layout.names.size();
