@@ -450,10 +450,7 @@ TEST(SweepJournal, EveryRowTheWriterWritesIsResumed) {
   odd.err_rms_m = 1.7976931348623157e308;
   odd.stiffness_ratio = INFINITY;
   for (const SweepRow& row : {failed, odd}) {
-    std::ostringstream written;
-    write_sweep_csv_row(written, row);
-    std::string csv = written.str();
-    csv.pop_back();
+    const std::string csv = sweep_csv_row_text(row);
     {
       std::ofstream out(s.config.journal_path, std::ios::trunc);
       out << s.lines[0] << '\n' << journal_line(index, row.status, csv) << '\n';

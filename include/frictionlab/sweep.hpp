@@ -146,6 +146,12 @@ const std::vector<SweepColumn>& sweep_csv_columns();
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows, bool with_rank = false);
 // One row, as write_sweep_csv writes it.
 void write_sweep_csv_row(std::ostream& out, const SweepRow& row, bool with_rank = false);
+// The same row as text, without its newline (and without the rank): what a
+// journal line and an MPI rank's answer carry.
+std::string sweep_csv_row_text(const SweepRow& row);
+// Throws InputError when a sweep journal's path is taken by something that
+// is not a regular file (a folder, a FIFO, a device).
+void check_journal_path(const std::string& path);
 
 // Metrics of a run against a reference on the same output grid.
 struct Metrics {

@@ -47,12 +47,8 @@ SweepOutputs open_outputs(const SweepConfig& config, const std::string& out_path
   require_distinct({out.csv.get(), out.json.get()});
   // A journal that is not a regular file (a FIFO would block the read for
   // ever, a folder cannot be replaced) is refused before anything is said.
-  std::error_code ec;
-  const auto journal_status = std::filesystem::status(config.journal_path, ec);
-  if (std::filesystem::exists(journal_status) && !std::filesystem::is_regular_file(journal_status))
-    throw InputError("the sweep journal '" + config.journal_path +
-                     "' is not a regular file (a folder, a FIFO or a device); move it away or choose another --out");
-  const bool journal_found = std::filesystem::exists(journal_status);
+  check_journal_path(config.journal_path);
+  const bool journal_found = std::filesystem::exists(config.journal_path);
   if (config.resume && !journal_found)
     std::cerr << "sweep: --resume: no journal '" << config.journal_path << "' to resume; running every case\n";
   if (!config.resume && journal_found)

@@ -424,6 +424,14 @@ void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows, bool 
   for (const auto& r : rows) write_sweep_csv_row(out, r, with_rank);
 }
 
+std::string sweep_csv_row_text(const SweepRow& row) {
+  std::ostringstream line;
+  write_sweep_csv_row(line, row);
+  std::string text = line.str();
+  text.pop_back();  // its newline
+  return text;
+}
+
 void write_sweep_csv_row(std::ostream& out, const SweepRow& r, bool with_rank) {
   auto rank = [&] {
     if (with_rank) out << ',' << (r.rank >= 0 ? std::to_string(r.rank) : std::string());

@@ -143,11 +143,7 @@ std::string journal_line_problem(const std::string& line, const std::vector<Swee
   SweepRow identity;
   identity.sweep_case = cases[index];
   identity.status = status;
-  std::ostringstream written;
-  write_sweep_csv_row(written, identity);
-  std::string expected_line = written.str();
-  expected_line.pop_back();  // its newline
-  split_csv(expected_line, expected, problem);
+  split_csv(sweep_csv_row_text(identity), expected, problem);
   const std::vector<SweepColumn>& columns = sweep_csv_columns();
   if (fields.size() != columns.size())
     return "its row has " + std::to_string(fields.size()) + " columns, a sweep row has " +
@@ -181,11 +177,7 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
     : path_(path) {
   const std::string header = sweep_fingerprint(cases, cache);
   bool appending = false;
-  std::error_code status_error;
-  const auto status = std::filesystem::status(path, status_error);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw InputError("the sweep journal '" + path +
-                     "' is not a regular file (a folder, a FIFO or a device); move it away or choose another path");
+  check_journal_path(path);
   if (resume) {
     std::ifstream in(path);
     std::string first;
@@ -240,17 +232,21 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
   if (!appending) out_ << header << '\n' << std::flush;
 }
 
+void check_journal_path(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError("the sweep journal '" + path +
+                     "' is not a regular file (a folder, a FIFO or a device); move it away or write the sweep elsewhere");
+}
+
 std::string journal_line(std::size_t index, RunStatus status, const std::string& csv_row) {
   const std::string index_text = std::to_string(index), status_text = to_string(status);
   return index_text + '\t' + status_text + '\t' + line_checksum(index_text, status_text, csv_row) + '\t' + csv_row;
 }
 
 void SweepJournal::append(std::size_t index, const SweepRow& row) {
-  std::ostringstream written;
-  write_sweep_csv_row(written, row);
-  std::string csv_row = written.str();
-  csv_row.pop_back();  // its newline
-  out_ << journal_line(index, row.status, csv_row) << '\n' << std::flush;
+  out_ << journal_line(index, row.status, sweep_csv_row_text(row)) << '\n' << std::flush;
 }
 
 }  // namespace frictionlab

@@ -50,6 +50,11 @@ void check_positive(const std::string& option, const std::vector<double>& values
 }
 
 
+// Whether the options name this one.
+bool given(const RunOptions& settings, const char* name) {
+  return std::any_of(settings.begin(), settings.end(), [&](const auto& s) { return s.first == name; });
+}
+
 bool parse_flag(const std::string& field, const std::string& text) {
   if (text == "true" || text == "1" || text.empty()) return true;
   if (text == "false" || text == "0") return false;
@@ -136,16 +141,13 @@ RunSpec run_spec_from_options(const RunOptions& settings, const RunOptions& para
       throw InputError("simulate: unknown option '" + field + "'; see 'frictionlab simulate --help'");
     }
   }
-  const auto given = [&](const char* option) {
-    return std::any_of(settings.begin(), settings.end(), [&](const auto& s) { return s.first == option; });
-  };
   // Without --atol the absolute tolerance follows --rtol: a hundredth of it,
   // at most the 1e-10 of the defaults, so that a tighter rtol alone buys
   // accuracy (a fixed 1e-10 stopped event-ida near 6e-10 m at any rtol on
   // holding under load) while the default and looser runs keep theirs
   // (docs/decisions.md, "What --rtol alone tightens").
-  if (!given("atol")) spec.settings.atol = default_atol_fraction(spec.settings.rtol);
-  const bool model_given = given("model");
+  if (!given(settings, "atol")) spec.settings.atol = default_atol_fraction(spec.settings.rtol);
+  const bool model_given = given(settings, "model");
   if (spec.system == SystemKind::oscillator && model_given && spec.model != JackModel::second_order)
     throw InputError("--model first-order: the oscillator has no first-order model; allowed with --system oscillator: "
                      "second-order");
@@ -319,8 +321,7 @@ Figure3Spec figure3_spec_from_options(const RunOptions& settings, const RunOptio
     else if (name != "config") throw InputError("figure3: unknown option '" + option + "'; see 'frictionlab figure3 --help'");
   }
   // Without --atol the absolute tolerance follows --rtol, as in simulate.
-  if (std::none_of(settings.begin(), settings.end(), [](const auto& s) { return s.first == "atol"; }))
-    spec.settings.atol = default_atol_fraction(spec.settings.rtol);
+  if (!given(settings, "atol")) spec.settings.atol = default_atol_fraction(spec.settings.rtol);
   for (const auto& [name, value] : parameters) set_parameter(base, name, value);
   spec.parameters = base.actuator;
   validate(spec.parameters);

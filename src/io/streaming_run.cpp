@@ -1,6 +1,4 @@
 // A run whose samples go to a CSV stream as they come (simulate --out).
-#include <chrono>
-
 #include "frictionlab/io.hpp"
 #include "row_limit.hpp"
 
@@ -35,11 +33,8 @@ RunOutcome execute_streaming(const RunSpec& spec, const FrictionSystem& system, 
                              std::ostream* csv) {
   check_output_size(spec, system.t_end_s());
   StreamingObserver observer(output_grid(system.t_end_s(), spec.dt_out_s), csv);
-  RowLimitedObserver limited(observer, spec.max_output_rows);
-  const auto start = std::chrono::steady_clock::now();
-  RunResult result =
-      strategy.run(system, spec.dt_out_s == 0.0 ? static_cast<Observer&>(limited) : static_cast<Observer&>(observer));
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double wall_s = 0.0;
+  RunResult result = run_observed(spec, system, strategy, observer, wall_s);
   return {std::move(result), std::move(observer.kept), wall_s};
 }
 

@@ -238,14 +238,6 @@ class Coordinator {
   std::string failure_;
 };
 
-std::string csv_line_of(const SweepRow& row) {
-  std::ostringstream line;
-  write_sweep_csv_row(line, row);
-  std::string text = line.str();
-  if (!text.empty() && text.back() == '\n') text.pop_back();
-  return text;
-}
-
 // Rank 0's main thread: the other ranks' requests, each answered at once.
 void serve_other_ranks(SweepWork& work, Runner& runner, Coordinator& ledger, const std::vector<int>& workers_by_rank,
                        const std::vector<std::size_t>& first_slot) {
@@ -395,7 +387,7 @@ void work_for_root(SweepWork& work, Runner& runner, int workers) {
             running = runner.describe(task, {i});
             in_flight::set(slot, running);
             const SweepRow row = runner.sweep_case(i);
-            request.u64(i).u8(static_cast<std::uint8_t>(row.status)).text(csv_line_of(row));
+            request.u64(i).u8(static_cast<std::uint8_t>(row.status)).text(sweep_csv_row_text(row));
           }
         }
         in_flight::clear(slot);

@@ -8,6 +8,7 @@
 
 #include "frictionlab/observer.hpp"
 #include "frictionlab/parameters.hpp"
+#include "frictionlab/run.hpp"
 
 namespace frictionlab {
 
@@ -40,5 +41,12 @@ class RowLimitedObserver : public Observer {
   Observer& inner_;
   double max_rows_, rows_ = 0.0;
 };
+
+// A run of the spec into observer, as execute() and execute_streaming() run
+// it (each checks the output size first, before it makes its grid): an
+// every-step output counted as it goes, the wall time measured around the
+// strategy alone.
+RunResult run_observed(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy, Observer& observer,
+                       double& wall_s);
 
 }  // namespace frictionlab

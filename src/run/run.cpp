@@ -57,14 +57,20 @@ void check_output_size(const RunSpec& spec, double t_end_s) {
   }
 }
 
+RunResult run_observed(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy, Observer& observer,
+                       double& wall_s) {
+  RowLimitedObserver limited(observer, spec.max_output_rows);
+  const auto start = std::chrono::steady_clock::now();
+  RunResult result = strategy.run(system, spec.dt_out_s == 0.0 ? static_cast<Observer&>(limited) : observer);
+  wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
 RunOutcome execute(const RunSpec& spec, const FrictionSystem& system, const Strategy& strategy) {
   check_output_size(spec, system.t_end_s());
   TrajectoryRecorder trajectory(output_grid(system.t_end_s(), spec.dt_out_s));
-  RowLimitedObserver limited(trajectory, spec.max_output_rows);
-  Observer& observer = spec.dt_out_s == 0.0 ? static_cast<Observer&>(limited) : trajectory;
-  const auto start = std::chrono::steady_clock::now();
-  RunResult result = strategy.run(system, observer);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double wall_s = 0.0;
+  RunResult result = run_observed(spec, system, strategy, trajectory, wall_s);
   return {std::move(result), std::move(trajectory), wall_s};
 }
 
