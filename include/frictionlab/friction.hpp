@@ -1,6 +1,7 @@
 // Coulomb friction (the paper's eq. 1): its modes and the force in each.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,6 +13,15 @@ const char* to_string(FrictionMode mode);
 
 // sgn(0) = 0, as the paper's Simulink sign block.
 inline double sgn(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
+
+inline FrictionMode slip_mode_for(double direction) {
+  return direction > 0.0 ? FrictionMode::slip_forward : FrictionMode::slip_backward;
+}
+
+// A contact at rest against a stroke end (stop_side +1 upper, -1 lower; 0:
+// inside the stroke) stays pressed onto it while the force on it pushes into
+// the stop, whatever its size: the stop takes it.
+inline bool presses_into_stop(int stop_side, double force_N) { return force_N * stop_side > 0.0; }
 
 struct CoulombFriction {
   double static_N;   // FSJ: the largest force a stuck contact holds
@@ -28,10 +38,21 @@ struct CoulombFriction {
   bool holds(double active_force_N) const {
     return active_force_N <= static_N && active_force_N >= -static_N;
   }
+  // At rest it also holds any push into a stop it sits against.
+  bool holds_at_rest(double active_force_N, int stop_side) const {
+    return holds(active_force_N) || presses_into_stop(stop_side, active_force_N);
+  }
+  // The Coulomb law on a contact at rest, as a fixed step applies it: friction
+  // takes up the active force to FSJ; the contact stays stuck where it holds,
+  // and otherwise breaks away in the active force's direction.
+  struct AtRest {
+    double friction_N;
+    FrictionMode mode;
+  };
+  AtRest at_rest(double active_force_N, int stop_side) const {
+    return {std::clamp(active_force_N, -static_N, static_N),
+            holds_at_rest(active_force_N, stop_side) ? FrictionMode::stuck : slip_mode_for(active_force_N)};
+  }
 };
-
-inline FrictionMode slip_mode_for(double direction) {
-  return direction > 0.0 ? FrictionMode::slip_forward : FrictionMode::slip_backward;
-}
 
 }  // namespace frictionlab

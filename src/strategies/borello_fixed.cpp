@@ -12,14 +12,11 @@ namespace {
 class BorelloScheme final : public FixedStepScheme {
  public:
   template <class System>
-  [[gnu::always_inline]] FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
-                          long& rhs_evals) {
+  [[gnu::always_inline]] FrictionDecision decide(const System& system, Instant at, const double* y, int stop_side,
+                                                 double* dydt, long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     // The active force is evaluated only where the block needs it (not in plain
     // slip, the common case): rates() evaluates it again anyway.
-    auto holds_at_rest = [&](double active) {
-      return coulomb.holds(active) || pinned_at_stop(at_stop, active, y[system.position_index()]);
-    };
     FrictionDecision decision{};
     if (system.has_inertia()) {
       const double v = y[system.velocity_index()];
@@ -27,10 +24,8 @@ class BorelloScheme final : public FixedStepScheme {
       if (slip != 0.0) {
         decision = {coulomb.sliding_force(slip), v, slip_mode_for(slip)};
       } else {
-        const double active = system.active_force_N(at, y);
-        const bool holds = holds_at_rest(active);
-        decision = {std::clamp(active, -coulomb.static_N, coulomb.static_N), v,
-                    holds ? FrictionMode::stuck : slip_mode_for(active)};
+        const CoulombFriction::AtRest rest = coulomb.at_rest(system.active_force_N(at, y), stop_side);
+        decision = {rest.friction_N, v, rest.mode};
       }
       system.rates(at, y, decision.friction_N, dydt);
       ++rhs_evals;
@@ -49,7 +44,8 @@ class BorelloScheme final : public FixedStepScheme {
       }
     } else {
       const double active = system.active_force_N(at, y);
-      const bool holds = holds_at_rest(active);
+      const bool holds = coulomb.holds_at_rest(active, stop_side);
+      // (The first-order jack has no speed to clamp at a stop: friction takes all of a push into it.)
       decision.friction_N = holds ? active : coulomb.static_N * sgn(active);
       decision.mode = holds ? FrictionMode::stuck : slip_mode_for(active);
       system.rates(at, y, decision.friction_N, dydt);

@@ -17,8 +17,7 @@ CoulombHybrid::CoulombHybrid(const FrictionSystem& system, const DaeSystem* dae)
       dae_(dae),
       coulomb_(system.friction()),
       second_order_(system.has_inertia()),
-      has_stops_(std::isfinite(system.stroke_limit_m())),
-      ix_(system.position_index()),
+      stops_(system),
       iv_(system.velocity_index()) {
   if (dae_) {
     // Whether the system gives its iteration matrix analytically, asked once at the initial state.
@@ -53,12 +52,8 @@ bool CoulombHybrid::iteration_matrix(double t, const double* y, double cj, doubl
 
 HybridMode CoulombHybrid::mode_at_rest(Instant when, const double* y, int stop_side) const {
   const double active = system_.active_force_N(when, y);
-  if (stop_side != 0) {
-    // Against a stop only a pull away beyond FSJ moves the contact.
-    if (-active * stop_side > coulomb_.static_N) return {slip_mode_for(-stop_side), 0};
-    return {FrictionMode::stuck, stop_side};
-  }
-  if (coulomb_.holds(active)) return {FrictionMode::stuck, 0};
+  // (Against a stop, only a pull away beyond FSJ moves the contact.)
+  if (coulomb_.holds_at_rest(active, stop_side)) return {FrictionMode::stuck, stop_side};
   return {slip_mode_for(active), 0};
 }
 
@@ -67,7 +62,7 @@ HybridMode CoulombHybrid::initial_mode(Instant when, const double* y) const {
     const double slip = y[iv_] - system_.surface_velocity_m_per_s();
     if (slip != 0.0) return {slip_mode_for(slip), 0};
   }
-  return mode_at_rest(when, y, system_.stroke_end_side(y[ix_]));
+  return mode_at_rest(when, y, stops_.side_of(y));
 }
 
 void CoulombHybrid::start(double t, double* y) {
@@ -81,11 +76,11 @@ void CoulombHybrid::enter(const HybridMode& mode) {
   switch (mode.friction) {
     case FrictionMode::slip_forward:
       guards_.push_back({GuardKind::slip_stops, -1, +1});
-      if (has_stops_) guards_.push_back({GuardKind::reaches_stop, +1, +1});
+      if (stops_.exist()) guards_.push_back({GuardKind::reaches_stop, +1, +1});
       break;
     case FrictionMode::slip_backward:
       guards_.push_back({GuardKind::slip_stops, +1, -1});
-      if (has_stops_) guards_.push_back({GuardKind::reaches_stop, -1, -1});
+      if (stops_.exist()) guards_.push_back({GuardKind::reaches_stop, -1, -1});
       break;
     case FrictionMode::stuck:
       if (mode.stop_side <= 0) guards_.push_back({GuardKind::breaks_away, +1, +1});
@@ -167,7 +162,7 @@ void CoulombHybrid::roots(double t, const double* y, double* g) {
         g[k] = second_order_ ? y[iv_] - system_.surface_velocity_m_per_s()
                              : active - guard.sign * coulomb_.dynamic_N;
         break;
-      case GuardKind::reaches_stop: g[k] = y[ix_] - guard.sign * system_.stroke_limit_m(); break;
+      case GuardKind::reaches_stop: g[k] = stops_.reach_guard(guard.sign, y); break;
       case GuardKind::breaks_away: g[k] = active - guard.sign * coulomb_.static_N; break;
       case GuardKind::kink: break;
     }
@@ -188,12 +183,9 @@ HybridProblem::Jump CoulombHybrid::fire(std::size_t index, double t, double* y) 
       cause = "velocity_zero";
       break;
     case GuardKind::reaches_stop:
-      // Stops are fixed and inelastic: v := 0 and the position sits on the stop.
-      y[ix_] = guard.sign * system_.stroke_limit_m();
-      if (second_order_) y[iv_] = 0.0;
-      system_.make_consistent(when, y);
+      stops_.land(guard.sign, when, y);
       next = mode_at_rest(when, y, guard.sign);
-      cause = "end_stop";
+      cause = StrokeStops::cause;
       break;
     case GuardKind::breaks_away:
       next = {slip_mode_for(guard.sign), 0};

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "event_loop.hpp"
+#include "frictionlab/stroke_stops.hpp"
 #include "frictionlab/system.hpp"
 
 namespace frictionlab {
@@ -98,8 +99,8 @@ class CoulombHybrid : public HybridProblem {
   const DaeSystem* dae_;
   CoulombFriction coulomb_;
   bool second_order_;
-  bool has_stops_;
-  std::size_t ix_, iv_;
+  StrokeStops stops_;
+  std::size_t iv_;
   bool has_iteration_matrix_ = false;
 
   HybridMode mode_;

@@ -12,7 +12,7 @@ namespace frictionlab {
 namespace fixed_step {
 
 const char* transition_cause(FrictionMode from, bool stopped_at_stroke_end) {
-  if (stopped_at_stroke_end) return "end_stop";
+  if (stopped_at_stroke_end) return StrokeStops::cause;
   return from == FrictionMode::stuck ? "breakaway" : "velocity_zero";
 }
 

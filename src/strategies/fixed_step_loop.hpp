@@ -28,6 +28,7 @@
 #include "frictionlab/oscillator.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/strategy.hpp"
+#include "frictionlab/stroke_stops.hpp"
 
 namespace frictionlab {
 
@@ -51,10 +52,11 @@ struct FrictionDecision {
 // an explicit scheme marks them always_inline, so that the loop's quiet steps
 // hold no call and its state stays in registers):
 //   template <class System> FrictionDecision decide(const System&, Instant at,
-//       const double* y, bool at_stop, double* dydt, long& rhs_evals);
+//       const double* y, int stop_side, double* dydt, long& rhs_evals);
 // which decides the friction at the start of the step and leaves in dydt the
 // rates with it applied (the system's states first, then the scheme's own),
-// counting its rates() calls; at_stop: the position sits on a stroke end.
+// counting its rates() calls; stop_side: the stroke end the position sits on
+// (+1, -1; 0 inside the stroke).
 class FixedStepScheme {
  public:
   // A scheme that needs the jack's speed as a state (it cannot run the
@@ -139,9 +141,8 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
   const bool second_order = system.has_inertia();
   const std::size_t n = Size != 0 ? Size : layout.names.size();
   scheme.set_size(n);
-  const std::size_t ix = system.position_index();
   const std::size_t iv = system.velocity_index();
-  const double stroke = system.stroke_limit_m();
+  const StrokeStops stops(system);
   const double h = step_s;
   const double t_end = system.t_end_s();
   const double steps_needed = fixed_step_count(t_end, h, max_work_steps);
@@ -182,7 +183,7 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
       return y_out.data();
     }
   };
-  bool at_stop = false;
+  int stop_side = 0;
   FrictionMode previous_mode = FrictionMode::stuck;  // overwritten at k_step = 0
   double t = 0.0;
   long k_step = 0;
@@ -194,11 +195,11 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
       next_jump_step = jumps_passed < jump_steps.size() ? jump_steps[jumps_passed] : no_more_corners;
     }
   };
-  // The mode at t = 0 is the initial condition, not an event. at_stop_before:
-  // the position sat on a stroke end at the step's start.
-  auto log_mode_change = [&](const FrictionDecision& decision, bool at_stop_before) {
+  // The mode at t = 0 is the initial condition, not an event. stop_side_before:
+  // the stroke end the position sat on at the step's start.
+  auto log_mode_change = [&](const FrictionDecision& decision, int stop_side_before) {
     if (k_step > 0 && decision.mode != previous_mode) {
-      const bool stopped_at_stroke_end = at_stop_before && decision.mode == FrictionMode::stuck;
+      const bool stopped_at_stroke_end = stop_side_before != 0 && decision.mode == FrictionMode::stuck;
       observer.on_event({t, previous_mode, decision.mode, transition_cause(previous_mode, stopped_at_stroke_end)});
       ++result.stats.events;
     }
@@ -230,8 +231,8 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
       t = t_end;
       pass_corners();
       const FrictionDecision decision =
-          scheme.decide(system, Instant{t, static_cast<int>(jumps_passed)}, y, at_stop, dydt, result.stats.rhs_evals);
-      log_mode_change(decision, at_stop);
+          scheme.decide(system, Instant{t, static_cast<int>(jumps_passed)}, y, stop_side, dydt, result.stats.rhs_evals);
+      log_mode_change(decision, stop_side);
       if (every_step || next_output < wanted.size())
         observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
       result.final_state.resize(n);
@@ -243,27 +244,21 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
     }
 
     FrictionDecision decision{};
-    bool was_at_stop = false, finite = true;
+    int stop_side_before = 0;
+    bool finite = true;
     double t_next = 0.0, hk = 0.0;
     for (;;) {
       pass_corners();
       const Instant at{t, static_cast<int>(jumps_passed)};
-      decision = scheme.decide(system, at, y, at_stop, dydt, result.stats.rhs_evals);
+      decision = scheme.decide(system, at, y, stop_side, dydt, result.stats.rhs_evals);
       t_next = k_step + 1 == step_count ? t_end : static_cast<double>(k_step + 1) * h;
       hk = t_next - t;
       // (An implicit scheme may revise the decision in its update.)
       scheme.advance(system, at, hk, y, dydt, decision, y_next, result.stats);
 
-      was_at_stop = at_stop;
-      at_stop = std::abs(y_next[ix]) >= stroke;
-      bool clamped_into_stop = false;
-      if (at_stop) {
-        const double side = sgn(y_next[ix]);
-        y_next[ix] = side * stroke;
-        if (second_order && y_next[iv] * side > 0.0) y_next[iv] = 0.0;
-        clamped_into_stop = decision.velocity_m_per_s * side > 0.0;
-      }
-      scheme.end_step(decision, clamped_into_stop);
+      stop_side_before = stop_side;
+      stop_side = stops.clamp(y_next);
+      scheme.end_step(decision, decision.velocity_m_per_s * stop_side > 0.0);
       // A non-finite state is a failure, never a result (beyond the bound: the scheme diverged).
       // (The sum is finite unless a state is not, or all are near the largest double.)
       double sum = 0.0;
@@ -277,7 +272,7 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
       take_step(t_next);
     }
 
-    log_mode_change(decision, was_at_stop);
+    log_mode_change(decision, stop_side_before);
     if (!finite)
       for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(y_next[i])) throw non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
@@ -359,11 +354,6 @@ template <class Scheme>
 std::unique_ptr<Strategy> make_fixed_step_strategy(std::string name, const StrategySettings& settings,
                                                    std::function<Scheme()> make) {
   return std::make_unique<FixedStepStrategy<Scheme>>(std::move(name), settings, std::move(make));
-}
-
-// A stuck contact at a stroke end pushed into the stop stays, whatever |FA|.
-inline bool pinned_at_stop(bool at_stop, double active_force_N, double position_m) {
-  return at_stop && active_force_N * position_m > 0.0;
 }
 
 }  // namespace frictionlab

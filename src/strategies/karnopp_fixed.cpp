@@ -19,8 +19,8 @@ class KarnoppScheme final : public FixedStepScheme {
   explicit KarnoppScheme(double band) : band_(band) {}
 
   template <class System>
-  [[gnu::always_inline]] FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double* dydt,
-                          long& rhs_evals) {
+  [[gnu::always_inline]] FrictionDecision decide(const System& system, Instant at, const double* y, int stop_side,
+                                                 double* dydt, long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
     const double slip = v - system.surface_velocity_m_per_s();
@@ -29,10 +29,8 @@ class KarnoppScheme final : public FixedStepScheme {
       // (slip is zero here only with a zero band: no force then, as FDJ sgn(0).)
       decision = {slip != 0.0 ? coulomb.sliding_force(slip) : 0.0, v, slip_mode_for(slip)};
     } else {
-      const double active = system.active_force_N(at, y);
-      const bool holds = coulomb.holds(active) || pinned_at_stop(at_stop, active, y[system.position_index()]);
-      decision = {std::clamp(active, -coulomb.static_N, coulomb.static_N), v,
-                  holds ? FrictionMode::stuck : slip_mode_for(active)};
+      const CoulombFriction::AtRest rest = coulomb.at_rest(system.active_force_N(at, y), stop_side);
+      decision = {rest.friction_N, v, rest.mode};
     }
     system.rates(at, y, decision.friction_N, dydt);
     ++rhs_evals;

@@ -42,17 +42,14 @@ class KikuuweScheme final : public FixedStepScheme {
   // step's own friction is decided by advance().
   // (Reported as such only for the run's last sample, which takes no step.)
   template <class System>
-  FrictionDecision decide(const System& system, Instant at, const double* y, bool at_stop, double*,
-                          long&) {
+  FrictionDecision decide(const System& system, Instant at, const double* y, int stop_side, double*, long&) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
     const double slip = v - system.surface_velocity_m_per_s();
-    at_stop_ = at_stop;
+    stop_side_ = stop_side;
     if (slip != 0.0) return {coulomb.sliding_force(slip), v, slip_mode_for(slip)};
-    const double active = system.active_force_N(at, y);
-    const bool holds = coulomb.holds(active) || pinned_at_stop(at_stop, active, y[system.position_index()]);
-    return {std::clamp(active, -coulomb.static_N, coulomb.static_N), v,
-            holds ? FrictionMode::stuck : slip_mode_for(active)};
+    const CoulombFriction::AtRest rest = coulomb.at_rest(system.active_force_N(at, y), stop_side);
+    return {rest.friction_N, v, rest.mode};
   }
 
   bool explicit_update() const { return false; }
@@ -106,11 +103,11 @@ class KikuuweScheme final : public FixedStepScheme {
 
     const double slip = y[iv] - surface;
     const double holding = -(slip + a[iv]) / c[iv];  // FF*: the force that stops it in this step
-    const bool pinned = pinned_at_stop(at_stop_, holding, y[ix]);
+    const bool pinned = presses_into_stop(stop_side_, holding);
     double friction = 0.0;
     FrictionMode mode = FrictionMode::stuck;
     if (slip == 0.0) {
-      if (!(coulomb.holds(holding) || pinned)) mode = slip_mode_for(holding);
+      if (!coulomb.holds_at_rest(holding, stop_side_)) mode = slip_mode_for(holding);
     } else {
       const double ahead = sgn(slip);
       // Positive: the force the motion needs to stop exceeds what sliding friction gives.
@@ -159,7 +156,7 @@ class KikuuweScheme final : public FixedStepScheme {
     return differ == 0;
   }
 
-  bool at_stop_ = false;
+  int stop_side_ = 0;  // the stroke end the step starts on (0: inside the stroke)
   SlipJacobian jacobian_;
   std::vector<double> a_, c_;  // h f(y, 0) then its solve; likewise for h df/dFF
   std::vector<double> iteration_;

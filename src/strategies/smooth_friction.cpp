@@ -11,9 +11,8 @@ SmoothFrictionProblem::SmoothFrictionProblem(const FrictionSystem& system, const
       law_(law),
       n_(system.state_size()),
       m_(law.state_names().size()),
-      ix_(system.position_index()),
       iv_(system.velocity_index()),
-      has_stops_(std::isfinite(system.stroke_limit_m())),
+      stops_(system),
       kinks_(system.kink_count()),
       dz_scratch_(m_) {
   enter(0);
@@ -24,7 +23,7 @@ void SmoothFrictionProblem::enter(int stop_side) {
   directions_.clear();
   if (stop_side_ != 0) {
     directions_.push_back(-1);  // the push into the stop turns
-  } else if (has_stops_) {
+  } else if (stops_.exist()) {
     directions_.push_back(1);   // x rises through +stroke
     directions_.push_back(-1);  // x falls through -stroke
   }
@@ -54,9 +53,9 @@ void SmoothFrictionProblem::roots(double t, const double* y, double* g) {
     g[k++] = stop_side_ * (resisting - friction(y, dz_scratch_.data()));
   } else {
     resisting = friction(y, dz_scratch_.data());
-    if (has_stops_) {
-      g[k++] = y[ix_] - system_.stroke_limit_m();
-      g[k++] = y[ix_] + system_.stroke_limit_m();
+    if (stops_.exist()) {
+      g[k++] = stops_.reach_guard(+1, y);
+      g[k++] = stops_.reach_guard(-1, y);
     }
   }
   if (kinks_ > 0) system_.kink_values({t, segment_}, y, resisting, g + k);
@@ -65,8 +64,8 @@ void SmoothFrictionProblem::roots(double t, const double* y, double* g) {
 void SmoothFrictionProblem::start(double t, double* y) {
   system_.initial_state(y);
   law_.initial_state(y + n_);
-  const int side = system_.stroke_end_side(y[ix_]);
-  enter(side != 0 && y[iv_] == 0.0 && side * net_force(t, y) > 0.0 ? side : 0);
+  const int side = stops_.side_of(y);
+  enter(side != 0 && y[iv_] == 0.0 && presses_into_stop(side, net_force(t, y)) ? side : 0);
 }
 
 HybridProblem::Jump SmoothFrictionProblem::fire(std::size_t guard, double t, double* y) {
@@ -79,14 +78,12 @@ HybridProblem::Jump SmoothFrictionProblem::fire(std::size_t guard, double t, dou
     return {true, true, {t, before, slip_mode_for(-side), "breakaway"}};
   }
   const int side = guard == 0 ? 1 : -1;
-  y[ix_] = side * system_.stroke_limit_m();
-  y[iv_] = 0.0;  // the stops are fixed to the jack's body
-  system_.make_consistent({t, segment_}, y);
+  stops_.land(side, {t, segment_}, y);
   // Held if the net force pushes it into the stop; else it turns there at once
   // (a guard starting on its firing side would never fire).
-  const bool held = side * net_force(t, y) > 0.0;
+  const bool held = presses_into_stop(side, net_force(t, y));
   enter(held ? side : 0);
-  return {true, true, {t, before, held ? FrictionMode::stuck : slip_mode_for(-side), "end_stop"}};
+  return {true, true, {t, before, held ? FrictionMode::stuck : slip_mode_for(-side), StrokeStops::cause}};
 }
 
 // There is no stuck mode but at a stop: elsewhere the mode reported is the

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "event_loop.hpp"
+#include "frictionlab/stroke_stops.hpp"
 #include "frictionlab/system.hpp"
 
 namespace frictionlab {
@@ -60,8 +61,8 @@ class SmoothFrictionProblem : public HybridProblem {
 
   const FrictionSystem& system_;
   const SmoothFrictionLaw& law_;
-  std::size_t n_, m_, ix_, iv_;
-  bool has_stops_;
+  std::size_t n_, m_, iv_;
+  StrokeStops stops_;
   int stop_side_ = 0;  // +-1 held at that stroke end, 0 free
   // The guards: free, the two stroke ends then the kinks; at a stop, leaving
   // it then the kinks.

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "event_loop.hpp"
+#include "frictionlab/stroke_stops.hpp"
 #include "frictionlab/parameters.hpp"
 
 namespace frictionlab {
@@ -26,8 +27,7 @@ class SwitchModel : public HybridProblem {
         coulomb_(system.friction()),
         band_(band),
         tau_(system.mass_kg() * band / std::max(system.friction().static_N, 1e-300)),
-        has_stops_(std::isfinite(system.stroke_limit_m())),
-        ix_(system.position_index()),
+        stops_(system),
         iv_(system.velocity_index()) {}
 
   std::size_t size() const override { return system_.state_size(); }
@@ -50,7 +50,7 @@ class SwitchModel : public HybridProblem {
       switch (guards_[k].kind) {
         case Kind::band: g[k] = slip(y) - guards_[k].sign * band_; break;
         case Kind::force: g[k] = active - guards_[k].sign * coulomb_.static_N; break;
-        case Kind::stop: g[k] = y[ix_] - guards_[k].sign * system_.stroke_limit_m(); break;
+        case Kind::stop: g[k] = stops_.reach_guard(guards_[k].sign, y); break;
         case Kind::kink: break;
       }
     }
@@ -78,12 +78,10 @@ class SwitchModel : public HybridProblem {
         if (next == Region::transition) cause = "breakaway";
         break;
       case Kind::stop:
-        y[ix_] = guard.sign * system_.stroke_limit_m();
-        y[iv_] = 0.0;
-        system_.make_consistent(at(t), y);
+        stops_.land(guard.sign, at(t), y);
         side = guard.sign;
         next = at_rest(t, y, side);
-        cause = "end_stop";
+        cause = StrokeStops::cause;
         break;
       case Kind::kink: break;
     }
@@ -119,9 +117,7 @@ class SwitchModel : public HybridProblem {
 
   Instant at(double t) const { return {t, segment_}; }
   double slip(const double* y) const { return y[iv_] - system_.surface_velocity_m_per_s(); }
-  int stop_side_of(const double* y) const {
-    return system_.stroke_end_side(y[ix_]);
-  }
+  int stop_side_of(const double* y) const { return stops_.side_of(y); }
 
   double friction(double t, const double* y) const {
     switch (region_) {
@@ -135,9 +131,7 @@ class SwitchModel : public HybridProblem {
 
   // Inside the band: stick if the contact holds FA (or a stop takes it), else transition.
   Region at_rest(double t, const double* y, int stop_side) const {
-    const double active = system_.active_force_N(at(t), y);
-    const bool pinned = stop_side != 0 && active * stop_side > 0;
-    return coulomb_.holds(active) || pinned ? Region::stick : Region::transition;
+    return coulomb_.holds_at_rest(system_.active_force_N(at(t), y), stop_side) ? Region::stick : Region::transition;
   }
 
   void enter(Region region, int stop_side) {
@@ -147,11 +141,11 @@ class SwitchModel : public HybridProblem {
     switch (region) {
       case Region::slip_forward:
         guards_.push_back({Kind::band, -1, +1, 2});
-        if (has_stops_) guards_.push_back({Kind::stop, +1, +1, 3});
+        if (stops_.exist()) guards_.push_back({Kind::stop, +1, +1, 3});
         break;
       case Region::slip_backward:
         guards_.push_back({Kind::band, +1, -1, 2});
-        if (has_stops_) guards_.push_back({Kind::stop, -1, -1, 3});
+        if (stops_.exist()) guards_.push_back({Kind::stop, -1, -1, 3});
         break;
       case Region::stick:
         if (stop_side <= 0) guards_.push_back({Kind::force, +1, +1, 1});
@@ -162,7 +156,7 @@ class SwitchModel : public HybridProblem {
         guards_.push_back({Kind::band, -1, -1, 2});
         guards_.push_back({Kind::force, -1, +1, 1});  // FA - FSJ falls back (pushing forward)
         guards_.push_back({Kind::force, +1, -1, 1});  // FA + FSJ rises back (pushing backward)
-        if (has_stops_) {
+        if (stops_.exist()) {
           guards_.push_back({Kind::stop, +1, +1, 3});
           guards_.push_back({Kind::stop, -1, -1, 3});
         }
@@ -177,8 +171,8 @@ class SwitchModel : public HybridProblem {
   const FrictionSystem& system_;
   CoulombFriction coulomb_;
   double band_, tau_;
-  bool has_stops_;
-  std::size_t ix_, iv_;
+  StrokeStops stops_;
+  std::size_t iv_;
   Region region_ = Region::stick;
   int stop_side_ = 0;
   std::vector<Guard> guards_;
