@@ -88,6 +88,27 @@ TEST(Parameters, DerivedCoefficientsFollowTheirInputsUnlessSet) {
   EXPECT_DOUBLE_EQ(leakage_coefficient(p), 1e-13);
 }
 
+// What the sweep pins over a scenario: the value as parsed, a derived one
+// left derived, a table file with its table.
+TEST(Parameters, CopyByNameTakesTheTypedValue) {
+  ActuatorParameters from, to;
+  from.command_shape = CommandShape::table;
+  from.command_table_file = "table.csv";
+  from.command_table = {{0.0, 0.0}, {1.0, 0.001}};
+  from.static_friction_N = 1234.5678901234;
+  to.pressure_flow_coefficient_m3_per_s_Pa = 1e-11;
+  for (const char* name : {"command_shape", "command_table_file", "static_friction_N",
+                           "pressure_flow_coefficient_m3_per_s_Pa"})
+    copy_parameter(to, from, name);
+  EXPECT_EQ(to.command_shape, CommandShape::table);
+  EXPECT_EQ(to.command_table_file, "table.csv");
+  ASSERT_EQ(to.command_table.size(), 2u);
+  EXPECT_EQ(to.command_table[1].value, 0.001);
+  EXPECT_EQ(to.static_friction_N, 1234.5678901234);
+  EXPECT_FALSE(to.pressure_flow_coefficient_m3_per_s_Pa.has_value());
+  EXPECT_NE(error_of([&] { copy_parameter(to, from, "jack_mass"); }).find("unknown parameter"), std::string::npos);
+}
+
 TEST(Parameters, FirstOrderModelRefusesCompressibleOilAndTheOrificeLaw) {
   ActuatorParameters p;
   p.bulk_modulus_Pa = 1e9;

@@ -277,14 +277,18 @@ TEST(Scenarios, SetOverridesAScenarioAndTheSweepCrossesScenariosWithTheActuatorO
   config.masses_kg = {1.0};
   config.bulk_moduli_Pa = {std::numeric_limits<double>::infinity()};
   config.ladders["rtol"] = {1e-6};
-  set_parameter(config.actuator, "t_end_s", "0.3");
-  config.actuator_settings = {{"t_end_s", "0.3"}};
+  config.actuator.t_end_s = 0.3;
+  config.actuator.load_shape = LoadShape::sine;
+  config.actuator.command_amplitude_m = 0.002;  // not pinned: sine-tracking's own wins
+  config.pinned_actuator_parameters = {"t_end_s", "load_shape"};
   const SweepPlan plan = plan_sweep(config);
   ASSERT_EQ(plan.cases.size(), 3u);  // two scenarios for the actuator, one oscillator release
   EXPECT_EQ(plan.cases[0].spec.scenario, "sine-tracking");
   EXPECT_EQ(plan.cases[0].spec.actuator.command_shape, CommandShape::sine);
   EXPECT_EQ(plan.cases[1].spec.scenario, "hold-under-load");
-  EXPECT_EQ(plan.cases[1].spec.actuator.load_shape, LoadShape::ramp);
+  EXPECT_EQ(plan.cases[1].spec.actuator.load_shape, LoadShape::sine);  // pinned over the scenario's ramp
+  EXPECT_EQ(plan.cases[1].spec.actuator.load_rate_N_per_s, 2000.0);    // the scenario's own
+  EXPECT_EQ(plan.cases[0].spec.actuator.command_amplitude_m, 0.005);
   for (int i = 0; i < 2; ++i) EXPECT_EQ(plan.cases[i].spec.actuator.t_end_s, 0.3);  // --set wins
   EXPECT_EQ(plan.cases[2].spec.system, SystemKind::oscillator);
   EXPECT_EQ(plan.cases[2].spec.scenario, "");

@@ -25,6 +25,11 @@ void set_parameter(OscillatorParameters& p, const std::string& name, const std::
 void set_parameter(ActuatorParameters& p, const std::string& name, double value);
 void set_parameter(OscillatorParameters& p, const std::string& name, double value);
 
+// Copies one parameter, by the name set_parameter took (a table's file with
+// its table), from one parameter set to another: a value parsed once, pinned
+// again over other settings without parsing it again.
+void copy_parameter(ActuatorParameters& to, const ActuatorParameters& from, const std::string& name);
+
 // A parameter's value in messages and listings (10 significant digits).
 std::string format_value(double v);
 

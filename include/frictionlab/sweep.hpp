@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,9 @@ struct SweepConfig {
   // not given here takes its registered default.
   std::map<std::string, std::vector<double>> method_parameter_axes;
   ActuatorParameters actuator;      // every other parameter, pinned by --set or the config
-  // The actuator assignments of --set and the config, replayed after each
-  // scenario's own settings so that they override them (NAME, VALUE as text).
-  std::vector<std::pair<std::string, std::string>> actuator_settings;
+  // The actuator parameters --set and the config assigned, by name: their
+  // values (parsed once, into `actuator`) are kept over each scenario's own settings.
+  std::set<std::string> pinned_actuator_parameters;
   OscillatorParameters oscillator;
   double dt_out_s = 1e-4;
   double reference_rtol = 1e-12;    // the reference: event-cvode at this rtol (= atol fraction)

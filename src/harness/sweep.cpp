@@ -105,6 +105,15 @@ std::string setting_text(const std::map<std::string, double>& parameters) {
   return text;
 }
 
+// The scenario's settings over the config's parameters, then the parameters
+// the config pinned kept at their values.
+ActuatorParameters scenario_with_pins(const SweepConfig& config, const std::string& scenario) {
+  ActuatorParameters p = config.actuator;
+  apply_scenario(p, find_scenario(scenario));
+  for (const std::string& name : config.pinned_actuator_parameters) copy_parameter(p, config.actuator, name);
+  return p;
+}
+
 }  // namespace
 
 SweepPlan plan_sweep(const SweepConfig& config) {
@@ -112,9 +121,8 @@ SweepPlan plan_sweep(const SweepConfig& config) {
   std::map<std::pair<std::string, std::string>, long> excluded;
   for (SystemKind system : config.systems)
     for (const std::string& scenario : system == SystemKind::actuator ? config.scenarios : std::vector<std::string>{""}) {
-    const ActuatorParameters actuator = system == SystemKind::actuator
-                                              ? scenario_parameters(scenario, config.actuator, config.actuator_settings)
-                                              : config.actuator;
+    const ActuatorParameters actuator =
+        system == SystemKind::actuator ? scenario_with_pins(config, scenario) : config.actuator;
     for (JackModel model : config.models)
       for (const std::string& name : config.methods) {
         const MethodInfo& method = method_info(name);

@@ -1,6 +1,6 @@
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include <toml++/toml.h>
 
@@ -33,26 +33,20 @@ std::vector<std::string> strings(const toml::array& array, const std::string& ke
   return out;
 }
 
-// Applies the table to p; each assignment also goes to `settings` as text
-// when given (the actuator's, replayed after every scenario's own).
+// Applies the table to p; each parameter assigned is also named in `pinned`
+// when given (the actuator's, kept over every scenario's own settings).
 template <class P>
 void apply_parameters(P& p, const toml::table& table, const std::string& section,
-                      std::vector<std::pair<std::string, std::string>>* settings = nullptr) {
+                      std::set<std::string>* pinned = nullptr) {
   for (const auto& [key, node] : table) {
     const std::string name(key.str());
-    std::string text;
-    if (auto x = node.template value<double>()) {
+    if (auto x = node.template value<double>())
       set_parameter(p, name, *x);
-      char buffer[32];
-      std::snprintf(buffer, sizeof buffer, "%.17g", *x);
-      text = buffer;
-    } else if (auto given = node.template value<std::string>()) {
+    else if (auto given = node.template value<std::string>())
       set_parameter(p, name, *given);
-      text = *given;
-    } else {
+    else
       throw InputError("sweep config [" + section + "]: " + name + " must be a number or a string");
-    }
-    if (settings) settings->emplace_back(name, text);
+    if (pinned) pinned->insert(name);
   }
 }
 
@@ -124,7 +118,7 @@ void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
       if (!text) throw InputError("sweep config: cache_dir must be a string");
       c.cache_dir = *text;
     } else if (key == "parameters" && node.is_table()) {
-      apply_parameters(c.actuator, *node.as_table(), key, &c.actuator_settings);
+      apply_parameters(c.actuator, *node.as_table(), key, &c.pinned_actuator_parameters);
     } else if (key == "oscillator" && node.is_table()) {
       apply_parameters(c.oscillator, *node.as_table(), key);
     } else {

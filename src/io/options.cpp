@@ -232,7 +232,7 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
     }
     if (actuator) {
       set_parameter(config.actuator, name, value);
-      config.actuator_settings.emplace_back(name, value);
+      config.pinned_actuator_parameters.insert(name);
     }
     if (oscillator) set_parameter(config.oscillator, name, value);
   }

@@ -324,4 +324,23 @@ void set_parameter(OscillatorParameters& p, const std::string& name, double valu
   assign(p, find_field(oscillator_fields(), name), value);
 }
 
+void copy_parameter(ActuatorParameters& to, const ActuatorParameters& from, const std::string& name) {
+  if (name == "flow_law") {
+    to.flow_law = from.flow_law;
+  } else if (name == "command_shape") {
+    to.command_shape = from.command_shape;
+  } else if (name == "load_shape") {
+    to.load_shape = from.load_shape;
+  } else if (name == "command_table_file") {
+    to.command_table_file = from.command_table_file;
+    to.command_table = from.command_table;
+  } else if (name == "load_table_file") {
+    to.load_table_file = from.load_table_file;
+    to.load_table = from.load_table;
+  } else {
+    const auto& f = find_field(actuator_fields(), name, text_field_names());
+    std::visit([&](auto member) { to.*member = from.*member; }, f.member);  // a derived one stays unset
+  }
+}
+
 }  // namespace frictionlab
