@@ -33,7 +33,7 @@ SweepConfig small_oscillator_sweep() {
 
 const SweepRow& find(const std::vector<SweepRow>& rows, const std::string& method, const std::string& setting) {
   for (const auto& r : rows)
-    if (r.sweep_case.spec.method == method && r.sweep_case.accuracy_setting == setting) return r;
+    if (r.sweep_case.spec.method == method && accuracy_setting_text(r.sweep_case) == setting) return r;
   throw std::runtime_error("no row " + method + " " + setting);
 }
 
@@ -92,11 +92,11 @@ TEST(Sweep, AMethodsOwnParameterIsAnAxis) {
   std::set<std::string> labels;
   for (const auto& k : plan.cases)
     if (k.spec.method == "karnopp-fixed") {
-      labels.insert(k.method_setting);
+      labels.insert(method_parameters_text(k));
       EXPECT_EQ(k.spec.settings.method_parameters.at("karnopp_band_m_per_s"),
-                k.method_setting == "karnopp_band_m_per_s=0.001" ? 1e-3 : 1e-4);
+                method_parameters_text(k) == "karnopp_band_m_per_s=0.001" ? 1e-3 : 1e-4);
     } else {
-      EXPECT_EQ(k.method_setting, "");
+      EXPECT_EQ(method_parameters_text(k), "");
     }
   EXPECT_EQ(labels, (std::set<std::string>{"karnopp_band_m_per_s=0.0001", "karnopp_band_m_per_s=0.001"}));
   // Run, each against the one reference of its system (a band is not the reference's business);
@@ -106,10 +106,9 @@ TEST(Sweep, AMethodsOwnParameterIsAnAxis) {
   double narrow = NAN, wide = NAN;
   for (const auto& r : result.rows) {
     EXPECT_EQ(r.status, RunStatus::ok) << r.status_detail;
-    if (r.sweep_case.method_setting == "karnopp_band_m_per_s=0.0001" && r.sweep_case.accuracy_setting == "h=1e-06")
-      narrow = r.err_linf_m;
-    if (r.sweep_case.method_setting == "karnopp_band_m_per_s=0.001" && r.sweep_case.accuracy_setting == "h=1e-06")
-      wide = r.err_linf_m;
+    if (accuracy_setting_text(r.sweep_case) != "h=1e-06") continue;
+    if (method_parameters_text(r.sweep_case) == "karnopp_band_m_per_s=0.0001") narrow = r.err_linf_m;
+    if (method_parameters_text(r.sweep_case) == "karnopp_band_m_per_s=0.001") wide = r.err_linf_m;
   }
   EXPECT_LT(narrow, wide);
 }
@@ -132,9 +131,9 @@ TEST(Sweep, EventMatchingCountsMissedAndSpuriousEventsSeparately) {
 TEST(Sweep, ErrorsFallAlongEachAccuracyLadderAgainstATrustedReference) {
   const SweepResult result = run_sweep(small_oscillator_sweep(), nullptr);
   for (const auto& r : result.rows) {
-    EXPECT_EQ(r.status, RunStatus::ok) << r.sweep_case.spec.method << " " << r.sweep_case.accuracy_setting;
+    EXPECT_EQ(r.status, RunStatus::ok) << r.sweep_case.spec.method << " " << accuracy_setting_text(r.sweep_case);
     EXPECT_LT(r.reference_trust_m, 1e-9);
-    EXPECT_EQ(r.events_missed + r.events_spurious, 0) << r.sweep_case.accuracy_setting;
+    EXPECT_EQ(r.events_missed + r.events_spurious, 0) << accuracy_setting_text(r.sweep_case);
   }
   for (const char* method : {"event-cvode", "event-ida"}) {
     EXPECT_LT(find(result.rows, method, "rtol=1e-07").err_linf_m, find(result.rows, method, "rtol=1e-05").err_linf_m);

@@ -68,13 +68,21 @@ std::vector<double> axis_of(const SweepConfig& config, const MethodParameter& pa
 void apply_sweep_config_file(SweepConfig& config, const std::string& path);
 
 // One unit of work: a pure function of these settings (its reference included).
+// spec.scenario: the scenario's name (empty for the oscillator); the rung of
+// the method's accuracy knob and the method's own parameters: spec.settings.
 struct SweepCase {
-  RunSpec spec;                   // spec.scenario: the scenario's name (empty for the oscillator)
+  RunSpec spec;
   double mass_kg;
   double bulk_modulus_Pa;
-  std::string accuracy_setting;   // "h=1e-05" or "rtol=1e-08"
-  std::string method_setting;     // its own parameters: "karnopp_band_m_per_s=0.0001", or empty
 };
+// The rung of the method's accuracy knob the case runs at: its step_s or its
+// rtol (the atol fraction alike).
+double accuracy_rung(const SweepCase& sweep_case);
+// The case's settings as the CSV's accuracy_setting and method_parameters
+// columns show them: "h=1e-05" or "rtol=1e-08"; "karnopp_band_m_per_s=0.0001"
+// (several joined by ';'), or empty.
+std::string accuracy_setting_text(const SweepCase& sweep_case);
+std::string method_parameters_text(const SweepCase& sweep_case);
 
 // The cases that apply, and, once per kind, the combinations that do not.
 struct SweepPlan {

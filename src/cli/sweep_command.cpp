@@ -65,7 +65,8 @@ void set_journal(SweepConfig& config, const std::string& out_path, bool resume) 
 }
 
 std::string row_label(const SweepRow& row) {
-  return row.sweep_case.spec.scenario + " " + row.sweep_case.spec.method + " " + row.sweep_case.accuracy_setting;
+  const SweepCase& c = row.sweep_case;
+  return c.spec.scenario + " " + c.spec.method + " " + accuracy_setting_text(c);
 }
 
 void write_outputs(SweepOutputs& out, const SweepConfig& config, const SweepResult& result) {

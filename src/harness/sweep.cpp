@@ -99,12 +99,6 @@ std::vector<std::map<std::string, double>> parameter_grid(const SweepConfig& con
   return grid;
 }
 
-std::string setting_text(const std::map<std::string, double>& parameters) {
-  std::string text;
-  for (const auto& [name, value] : parameters) text += (text.empty() ? "" : ";") + name + "=" + number_text(value);
-  return text;
-}
-
 // The scenario's settings over the config's parameters, then the parameters
 // the config pinned kept at their values.
 ActuatorParameters scenario_with_pins(const SweepConfig& config, const std::string& scenario) {
@@ -115,6 +109,22 @@ ActuatorParameters scenario_with_pins(const SweepConfig& config, const std::stri
 }
 
 }  // namespace
+
+double accuracy_rung(const SweepCase& sweep_case) {
+  const StrategySettings& s = sweep_case.spec.settings;
+  return method_info(sweep_case.spec.method).accuracy.name == "step_s" ? s.step_s : s.rtol;
+}
+
+std::string accuracy_setting_text(const SweepCase& sweep_case) {
+  return method_info(sweep_case.spec.method).accuracy.label + "=" + number_text(accuracy_rung(sweep_case));
+}
+
+std::string method_parameters_text(const SweepCase& sweep_case) {
+  std::string text;
+  for (const auto& [name, value] : sweep_case.spec.settings.method_parameters)
+    text += (text.empty() ? "" : ";") + name + "=" + number_text(value);
+  return text;
+}
 
 SweepPlan plan_sweep(const SweepConfig& config) {
   SweepPlan plan;
@@ -156,8 +166,6 @@ SweepPlan plan_sweep(const SweepConfig& config) {
                 SweepCase c;
                 c.mass_kg = mass;
                 c.bulk_modulus_Pa = bulk;
-                c.accuracy_setting = method.accuracy.label + "=" + number_text(setting);
-                c.method_setting = setting_text(parameters);
                 RunSpec& s = c.spec;
                 s.system = system;
                 s.model = model;
@@ -465,9 +473,9 @@ void write_sweep_csv_row(std::ostream& out, const SweepRow& r, bool with_rank) {
   const bool ran = r.status == RunStatus::ok || r.status == RunStatus::unstable;
   auto count = [&](long v) { return ran ? std::to_string(v) : std::string(); };
   out << system_name(s.system) << ',' << s.scenario << ',' << to_string(s.model) << ',' << s.method << ','
-      << to_string(method_info(s.method).family) << ',' << r.sweep_case.method_setting << ','
+      << to_string(method_info(s.method).family) << ',' << method_parameters_text(r.sweep_case) << ','
       << num(r.sweep_case.mass_kg) << ',' << num(r.sweep_case.bulk_modulus_Pa) << ','
-      << r.sweep_case.accuracy_setting << ',' << to_string(r.status) << ',' << quoted(r.status_detail) << ',' << num(r.err_linf_m) << ','
+      << accuracy_setting_text(r.sweep_case) << ',' << to_string(r.status) << ',' << quoted(r.status_detail) << ',' << num(r.err_linf_m) << ','
       << num(r.err_rms_m) << ',' << num(r.err_final_m) << ',' << num(r.event_time_err_s) << ','
       << count(r.events_matched) << ',' << count(r.events_missed) << ',' << count(r.events_spurious) << ','
       << num(r.static_error_m) << ',' << count(r.stick_slip_transitions) << ',' << count(r.reversals) << ','

@@ -14,7 +14,8 @@ namespace frictionlab {
 std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache) {
   std::string identity;
   for (const SweepCase& c : cases)
-    identity += cache.key_of(c.spec) + '|' + c.spec.method + '|' + c.method_setting + '|' + c.accuracy_setting + '\n';
+    identity += cache.key_of(c.spec) + '|' + c.spec.method + '|' + method_parameters_text(c) + '|' +
+                accuracy_setting_text(c) + '\n';
   std::ostringstream s;
   s << "frictionlab sweep journal v2 " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
   return s.str();

@@ -135,8 +135,9 @@ class Runner {
     s << "case " << index + 1 << " of " << work_.plan.cases.size() << " ("
       << (c.spec.system == SystemKind::actuator ? "actuator " + c.spec.scenario : std::string("oscillator")) << ' '
       << to_string(c.spec.model) << ' ' << c.spec.method << ", mass " << number_text(c.mass_kg)
-      << " kg, bulk modulus " << number_text(c.bulk_modulus_Pa) << " Pa, " << c.accuracy_setting
-      << (c.method_setting.empty() ? "" : ", " + c.method_setting) << ")";
+      << " kg, bulk modulus " << number_text(c.bulk_modulus_Pa) << " Pa, " << accuracy_setting_text(c);
+    if (const std::string own = method_parameters_text(c); !own.empty()) s << ", " << own;
+    s << ")";
     if (indices.size() > 1) s << " and " << indices.size() - 1 << " more cases of a batch";
     return s.str();
   }
