@@ -9,7 +9,9 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "frictionlab/parameter_table.hpp"
 #include "frictionlab/sweep.hpp"
+#include "reference_cache.hpp"
 #include "sweep_journal.hpp"
 #include "support.hpp"
 
@@ -428,6 +430,25 @@ TEST(SweepCache, AnUnwritableFolderIsRefusedAndAnEntryThatIsAFolderIsPassedOver)
   ASSERT_EQ(again.rows.size(), 1u);
   EXPECT_EQ(again.rows[0].status, RunStatus::ok) << again.rows[0].status_detail;
   std::filesystem::remove_all(c.cache_dir);
+}
+
+// The key holds every number exactly: parameters that print alike at the 10
+// digits of describe() are two references, a case's method and accuracy none.
+TEST(SweepCache, KeysTellApartParametersThatPrintAlikeAndIgnoreTheMethod) {
+  const ReferenceCache cache(1e-12, "");
+  RunSpec a;
+  RunSpec b = a;
+  b.actuator.static_friction_N = a.actuator.static_friction_N * (1 + 1e-12);
+  EXPECT_EQ(format_value(a.actuator.static_friction_N), format_value(b.actuator.static_friction_N));
+  EXPECT_NE(cache.key_of(a), cache.key_of(b));
+  b = a;
+  b.method = "event-ida";
+  b.settings.rtol = 1e-3;
+  b.settings.method_parameters["karnopp_band_m_per_s"] = 1e-3;
+  EXPECT_EQ(cache.key_of(a), cache.key_of(b));
+  b = a;
+  b.actuator.pressure_flow_coefficient_m3_per_s_Pa = pressure_flow_coefficient(a.actuator);  // derived, now set
+  EXPECT_NE(cache.key_of(a), cache.key_of(b));
 }
 
 // What the writer writes, the journal takes back: a failure's detail with

@@ -2,6 +2,7 @@
 // allowed ranges. The same table drives parsing, validation and --help.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,18 @@ void set_parameter(OscillatorParameters& p, const std::string& name, double valu
 // its table), from one parameter set to another: a value parsed once, pinned
 // again over other settings without parsing it again.
 void copy_parameter(ActuatorParameters& to, const ActuatorParameters& from, const std::string& name);
+
+// A parameter's value as held, for comparing parameter sets exactly (the
+// reference cache's key), not for people: a number, or the text of a text
+// parameter (a flow law, a shape, a table's file), "derived" for an unset
+// derived value.
+struct ParameterValue {
+  std::string name;
+  std::optional<double> number;
+  std::string text;  // when there is no number
+};
+std::vector<ParameterValue> parameter_values(const ActuatorParameters& p);
+std::vector<ParameterValue> parameter_values(const OscillatorParameters& p);
 
 // A parameter's value in messages and listings (10 significant digits).
 std::string format_value(double v);

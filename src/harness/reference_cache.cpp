@@ -3,16 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "frictionlab/atomic_file.hpp"
+#include "frictionlab/parameter_table.hpp"
 #include "frictionlab/parameters.hpp"
 #include "frictionlab/solver_error.hpp"
 #include "frictionlab/version.hpp"
-#include "parameters_json.hpp"
 
 namespace frictionlab {
 
@@ -25,8 +28,13 @@ std::uint64_t fnv1a(const std::string& text) {
   return hash;
 }
 
-namespace {
+std::string exact_number_text(double x) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%a", x);
+  return text;
+}
 
+namespace {
 
 FrictionMode mode_from(const std::string& name) {
   if (name == "slip_forward") return FrictionMode::slip_forward;
@@ -69,17 +77,22 @@ ReferenceCache::ReferenceCache(double reference_rtol, std::string directory)
 }
 
 std::string ReferenceCache::key_of(const RunSpec& spec) const {
-  nlohmann::json key = {{"version", kVersion},
+  nlohmann::json parameters = nlohmann::json::object();
+  const auto values = spec.system == SystemKind::actuator ? parameter_values(spec.actuator)
+                                                          : parameter_values(spec.oscillator);
+  for (const ParameterValue& v : values) parameters[v.name] = v.number ? exact_number_text(*v.number) : v.text;
+  if (spec.model == JackModel::first_order) parameters.erase("jack_mass_kg");  // no inertia
+  nlohmann::json key = {{"key_format", kReferenceKeyFormat},
+                        {"version", kVersion},
                         {"system", system_name(spec.system)},
                         {"model", to_string(spec.model)},
-                        {"parameters", parameters_json(spec)},
-                        {"dt_out_s", spec.dt_out_s},
-                        {"reference_rtol", rtol_}};
-  if (spec.model == JackModel::first_order) key["parameters"].erase("jack_mass_kg");  // no inertia
+                        {"parameters", parameters},
+                        {"dt_out_s", exact_number_text(spec.dt_out_s)},
+                        {"reference_rtol", exact_number_text(rtol_)}};
   // A table's file name says nothing of what is in it now.
   auto rows = [](const std::vector<InputPoint>& table) {
     nlohmann::json out = nlohmann::json::array();
-    for (const InputPoint& p : table) out.push_back({p.t_s, p.value});
+    for (const InputPoint& p : table) out.push_back({exact_number_text(p.t_s), exact_number_text(p.value)});
     return out;
   };
   if (spec.system == SystemKind::actuator && spec.actuator.command_shape == CommandShape::table)

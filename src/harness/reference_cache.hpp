@@ -18,6 +18,13 @@ namespace frictionlab {
 
 // A 64-bit FNV-1a hash: names cache files and fingerprints sweep journals.
 std::uint64_t fnv1a(const std::string& text);
+// A number with every bit, for keys no person reads ("%a": 0x1.4p+3, inf).
+std::string exact_number_text(double x);
+
+// The shape of a reference's key, in the key: 2 has every number exact. The
+// keys before it (no key_format) had the parameters at 10 significant digits;
+// none of them equals a key of 2, so an old entry is never taken for a case.
+constexpr int kReferenceKeyFormat = 2;
 
 struct Reference {
   std::vector<double> positions;  // on the output grid
@@ -34,7 +41,8 @@ class ReferenceCache {
   ReferenceCache(double reference_rtol, std::string directory);
   // The reference of the spec's system and model (its method and accuracy are ignored).
   std::shared_ptr<const Reference> get(const RunSpec& spec);
-  // Specs with the same key share one reference.
+  // Specs with the same key share one reference: the key holds the system,
+  // the model, every parameter and the output grid, each number exact.
   std::string key_of(const RunSpec& spec) const;
   // A reference computed by another process (an MPI rank), as encode wrote
   // it, or the message of its failure: get(spec) then returns it, or throws

@@ -13,11 +13,15 @@ namespace frictionlab {
 
 std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache) {
   std::string identity;
-  for (const SweepCase& c : cases)
-    identity += cache.key_of(c.spec) + '|' + c.spec.method + '|' + method_parameters_text(c) + '|' +
-                accuracy_setting_text(c) + '\n';
+  for (const SweepCase& c : cases) {
+    identity += cache.key_of(c.spec) + '|' + c.spec.method + '|' + exact_number_text(accuracy_rung(c));
+    for (const auto& [name, value] : c.spec.settings.method_parameters)
+      identity += '|' + name + '=' + exact_number_text(value);
+    identity += '\n';
+  }
+  // v3: every number exact (v2 had the settings and the parameters as printed).
   std::ostringstream s;
-  s << "frictionlab sweep journal v2 " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
+  s << "frictionlab sweep journal v3 " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
   return s.str();
 }
 

@@ -343,4 +343,30 @@ void copy_parameter(ActuatorParameters& to, const ActuatorParameters& from, cons
   }
 }
 
+namespace {
+template <class P>
+std::vector<ParameterValue> number_values(const P& p, const std::vector<Field<P>>& fields) {
+  std::vector<ParameterValue> out;
+  for (const auto& f : fields) {
+    const std::optional<double> v = value_of(p, f);
+    out.push_back({f.name, v, v ? "" : "derived"});
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<ParameterValue> parameter_values(const ActuatorParameters& p) {
+  auto out = number_values(p, actuator_fields());
+  out.push_back({"flow_law", std::nullopt, p.flow_law == FlowLaw::linear ? "linear" : "orifice"});
+  out.push_back({"command_shape", std::nullopt, to_string(p.command_shape)});
+  out.push_back({"command_table_file", std::nullopt, p.command_table_file});
+  out.push_back({"load_shape", std::nullopt, to_string(p.load_shape)});
+  out.push_back({"load_table_file", std::nullopt, p.load_table_file});
+  return out;
+}
+
+std::vector<ParameterValue> parameter_values(const OscillatorParameters& p) {
+  return number_values(p, oscillator_fields());
+}
+
 }  // namespace frictionlab

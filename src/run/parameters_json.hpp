@@ -1,6 +1,6 @@
-// The parameters of a run's system by name, as JSON (numbers as numbers):
-// what the summaries print and what the reference cache keys on. Private to
-// the library (a user of the public headers does not inherit nlohmann_json).
+// The parameters of a run's system by name, as JSON (numbers as numbers, at
+// the 10 digits describe() shows): what the summaries print. Private to the
+// library (a user of the public headers does not inherit nlohmann_json).
 #pragma once
 
 #include <nlohmann/json.hpp>
