@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,9 @@ struct SweepConfig {
   // not given here takes its registered default.
   std::map<std::string, std::vector<double>> method_parameter_axes;
   ActuatorParameters actuator;      // every other parameter, pinned by --set or the config
-  // The actuator assignments of --set and the config, replayed after each
-  // scenario's own settings so that they override them (NAME, VALUE as text).
-  std::vector<std::pair<std::string, std::string>> actuator_settings;
+  // The actuator parameters --set and the config assigned, by name: their
+  // values (parsed once, into `actuator`) are kept over each scenario's own settings.
+  std::set<std::string> pinned_actuator_parameters;
   OscillatorParameters oscillator;
   double dt_out_s = 1e-4;
   double reference_rtol = 1e-12;    // the reference: event-cvode at this rtol (= atol fraction)
@@ -67,13 +68,21 @@ std::vector<double> axis_of(const SweepConfig& config, const MethodParameter& pa
 void apply_sweep_config_file(SweepConfig& config, const std::string& path);
 
 // One unit of work: a pure function of these settings (its reference included).
+// spec.scenario: the scenario's name (empty for the oscillator); the rung of
+// the method's accuracy knob and the method's own parameters: spec.settings.
 struct SweepCase {
-  RunSpec spec;                   // spec.scenario: the scenario's name (empty for the oscillator)
+  RunSpec spec;
   double mass_kg;
   double bulk_modulus_Pa;
-  std::string accuracy_setting;   // "h=1e-05" or "rtol=1e-08"
-  std::string method_setting;     // its own parameters: "karnopp_band_m_per_s=0.0001", or empty
 };
+// The rung of the method's accuracy knob the case runs at: its step_s or its
+// rtol (the atol fraction alike).
+double accuracy_rung(const SweepCase& sweep_case);
+// The case's settings as the CSV's accuracy_setting and method_parameters
+// columns show them: "h=1e-05" or "rtol=1e-08"; "karnopp_band_m_per_s=0.0001"
+// (several joined by ';'), or empty.
+std::string accuracy_setting_text(const SweepCase& sweep_case);
+std::string method_parameters_text(const SweepCase& sweep_case);
 
 // The cases that apply, and, once per kind, the combinations that do not.
 struct SweepPlan {

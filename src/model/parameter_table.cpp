@@ -324,4 +324,49 @@ void set_parameter(OscillatorParameters& p, const std::string& name, double valu
   assign(p, find_field(oscillator_fields(), name), value);
 }
 
+void copy_parameter(ActuatorParameters& to, const ActuatorParameters& from, const std::string& name) {
+  if (name == "flow_law") {
+    to.flow_law = from.flow_law;
+  } else if (name == "command_shape") {
+    to.command_shape = from.command_shape;
+  } else if (name == "load_shape") {
+    to.load_shape = from.load_shape;
+  } else if (name == "command_table_file") {
+    to.command_table_file = from.command_table_file;
+    to.command_table = from.command_table;
+  } else if (name == "load_table_file") {
+    to.load_table_file = from.load_table_file;
+    to.load_table = from.load_table;
+  } else {
+    const auto& f = find_field(actuator_fields(), name, text_field_names());
+    std::visit([&](auto member) { to.*member = from.*member; }, f.member);  // a derived one stays unset
+  }
+}
+
+namespace {
+template <class P>
+std::vector<ParameterValue> number_values(const P& p, const std::vector<Field<P>>& fields) {
+  std::vector<ParameterValue> out;
+  for (const auto& f : fields) {
+    const std::optional<double> v = value_of(p, f);
+    out.push_back({f.name, v, v ? "" : "derived"});
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<ParameterValue> parameter_values(const ActuatorParameters& p) {
+  auto out = number_values(p, actuator_fields());
+  out.push_back({"flow_law", std::nullopt, p.flow_law == FlowLaw::linear ? "linear" : "orifice"});
+  out.push_back({"command_shape", std::nullopt, to_string(p.command_shape)});
+  out.push_back({"command_table_file", std::nullopt, p.command_table_file});
+  out.push_back({"load_shape", std::nullopt, to_string(p.load_shape)});
+  out.push_back({"load_table_file", std::nullopt, p.load_table_file});
+  return out;
+}
+
+std::vector<ParameterValue> parameter_values(const OscillatorParameters& p) {
+  return number_values(p, oscillator_fields());
+}
+
 }  // namespace frictionlab
