@@ -65,7 +65,7 @@ target_link_libraries(frictionlab_solvers PRIVATE SUNDIALS::cvode SUNDIALS::ida 
 # the bit: no fused multiply-adds, whatever -march a user builds with.
 set_source_files_properties(src/solvers/nordsieck_history.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 file(GLOB strategy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/strategies/*.cpp)
-frictionlab_layer(strategies USES support solvers SOURCES ${strategy_sources})
+frictionlab_layer(strategies USES support model solvers SOURCES ${strategy_sources})
 # Outputs written whole or not at all.
 frictionlab_layer(files USES support SOURCES src/files/atomic_file.cpp)
 # What a run is: a system and a strategy from a RunSpec, executed.

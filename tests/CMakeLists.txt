@@ -31,7 +31,7 @@ add_executable(frictionlab_tests
 # src/solvers, src/harness).
 target_include_directories(frictionlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/src/strategies ${PROJECT_SOURCE_DIR}/src/solvers ${PROJECT_SOURCE_DIR}/src/harness
-  ${PROJECT_SOURCE_DIR}/src/run ${PROJECT_SOURCE_DIR}/src/support)
+  ${PROJECT_SOURCE_DIR}/src/run ${PROJECT_SOURCE_DIR}/src/support ${PROJECT_SOURCE_DIR}/src/model)
 target_link_libraries(frictionlab_tests PRIVATE frictionlab GTest::gtest_main nlohmann_json::nlohmann_json
   SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 target_compile_definitions(frictionlab_tests PRIVATE

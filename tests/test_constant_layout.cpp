@@ -1,16 +1,17 @@
 // The fixed-step loop runs the actuator on a layout known at compile time
 // where its right-hand side has no call (held inputs, linear flow law), the
-// oscillator as its own type, and any other system (or the actuator elsewhere)
-// through FrictionSystem on its run-time layout. They are the same arithmetic
-// in the same order: a run through either gives the same trajectory, counters
-// and events, bit for bit, on each of the six layouts the actuator has and on
-// the oscillator.
+// actuator elsewhere with its equations inlined on its run-time layout, the
+// oscillator as its own type, and any other system through FrictionSystem.
+// They are the same arithmetic in the same order: a run through either gives
+// the same trajectory, counters and events, bit for bit, on each of the six
+// layouts the actuator has and on the oscillator.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "actuator_kernel.hpp"
 #include "frictionlab/actuator.hpp"
 #include "frictionlab/oscillator.hpp"
 #include "frictionlab/strategy.hpp"
@@ -55,7 +56,7 @@ TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
   if (compressible) p.bulk_modulus_Pa = 1e9;
   p.load_force_N = 2000.0;  // a held load, so that the force balance has every term
   const Actuator actuator(p, second_order ? JackModel::second_order : JackModel::first_order);
-  ASSERT_TRUE(actuator.held_inputs_linear_flow());
+  ASSERT_TRUE(ActuatorKernel(actuator).held_inputs_linear_flow());
   StrategySettings settings;
   settings.step_s = compressible ? 1e-7 : 1e-6;
   const auto strategy = make_strategy(method, settings);
@@ -77,6 +78,34 @@ std::vector<std::tuple<const char*, Layout>> layouts_each_scheme_runs() {
           cases.emplace_back(method, Layout{integral, second_order, compressible});
         }
   return cases;
+}
+
+// Inputs that move or an orifice flow law: the loop inlines the actuator's
+// equations on its run-time layout, the same arithmetic again.
+TEST_P(EveryLayout, TheRunTimeLayoutInlinedRunsTheSameArithmeticAsTheInterface) {
+  const auto& [method, layout] = GetParam();
+  const auto& [integral, second_order, compressible] = layout;
+  ActuatorParameters p;
+  p.jack_mass_kg = 1.0;
+  p.t_end_s = 0.05;
+  if (integral) p.integral_gain_A_per_m_s = 200.0;
+  if (compressible) p.bulk_modulus_Pa = 1e9;
+  p.command_shape = CommandShape::sine;
+  p.command_amplitude_m = 0.01;
+  p.command_frequency_Hz = 40.0;
+  p.load_shape = LoadShape::sine;
+  p.load_amplitude_N = 3000.0;
+  p.load_frequency_Hz = 25.0;
+  if (second_order) p.flow_law = FlowLaw::orifice;  // (the first-order jack is linear only)
+  const Actuator actuator(p, second_order ? JackModel::second_order : JackModel::first_order);
+  ASSERT_FALSE(ActuatorKernel(actuator).held_inputs_linear_flow());
+  StrategySettings settings;
+  settings.step_s = 1e-7;  // inside every scheme's stability bound with the orifice law
+  const auto strategy = make_strategy(method, settings);
+  const auto direct = frictionlab::testing::run(*strategy, actuator, 1e-4);
+  const auto general = frictionlab::testing::run(*strategy, frictionlab::testing::ThroughTheInterface(actuator), 1e-4);
+  expect_identical_runs(direct, general);
+  EXPECT_GT(direct.result.stats.events, 0);  // the sine makes it stick and slip
 }
 
 INSTANTIATE_TEST_SUITE_P(FixedStepMethods, EveryLayout, ::testing::ValuesIn(layouts_each_scheme_runs()),

@@ -1,5 +1,7 @@
 #include "frictionlab/actuator.hpp"
 
+#include "actuator_kernel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -123,6 +125,35 @@ std::vector<double> Actuator::state_scales() const {
 
 void Actuator::initial_state(double* y) const { std::fill(y, y + state_size(), 0.0); }
 
+// The equations on the actuator's own layout (actuator_kernel.hpp).
+double Actuator::command_m(Instant at) const { return ActuatorKernel(*this).command_m(layout_, at); }
+double Actuator::load_N(Instant at, double position_m) const {
+  return ActuatorKernel(*this).load_N(layout_, at, position_m);
+}
+double Actuator::flow_m3_per_s(double spool_m, double load_pressure_Pa) const {
+  return ActuatorKernel(*this).flow_m3_per_s(layout_, spool_m, load_pressure_Pa);
+}
+double Actuator::unsaturated_current_A(Instant at, const double* y, double velocity_m_per_s) const {
+  return ActuatorKernel(*this).unsaturated_current_A(layout_, at, y, velocity_m_per_s);
+}
+double Actuator::current_A(Instant at, const double* y, double velocity_m_per_s) const {
+  return ActuatorKernel(*this).current_A(layout_, at, y, velocity_m_per_s);
+}
+double Actuator::load_pressure_Pa(const double* y, double velocity_m_per_s) const {
+  return ActuatorKernel(*this).load_pressure_Pa(layout_, y, velocity_m_per_s);
+}
+double Actuator::blocked_force_N(double spool_m) const { return ActuatorKernel(*this).blocked_force_N(spool_m); }
+double Actuator::active_force_N(Instant at, const double* y) const {
+  return ActuatorKernel(*this).active_force_N(layout_, at, y);
+}
+void Actuator::signal_chain_rates(Instant at, const double* y, double velocity_m_per_s, double load_pressure_Pa,
+                                  double* dydt) const {
+  ActuatorKernel(*this).signal_chain_rates(layout_, at, y, velocity_m_per_s, load_pressure_Pa, dydt);
+}
+void Actuator::rates(Instant at, const double* y, double friction_N, double* dydt) const {
+  ActuatorKernel(*this).rates(layout_, at, y, friction_N, dydt);
+}
+
 double Actuator::orifice_flow_m3_per_s(double spool_m, double load_pressure_Pa) const {
   const double opening = std::max(0.0, 1.0 - sgn(spool_m) * load_pressure_Pa / p_.supply_pressure_Pa);
   return p_.flow_gain_m2_per_s * spool_m * std::sqrt(opening) - gl_ * load_pressure_Pa;
@@ -187,8 +218,8 @@ bool Actuator::rates_jacobian(Instant at, const double* y, double* jacobian) con
   auto J = [&](int row, int column) -> double& {
     return jacobian[static_cast<std::size_t>(row) + static_cast<std::size_t>(column) * n];
   };
-  signal_chain_jacobian(std::abs(u) < p_.current_limit_A, dq_dspool, dq_dpressure,
-                        [&](int row, int column, double value) { J(row, column) = value; });
+  ActuatorKernel(*this).signal_chain_jacobian(std::abs(u) < p_.current_limit_A, dq_dspool, dq_dpressure,
+                                              [&](int row, int column, double value) { J(row, column) = value; });
   J(l.position_m, l.velocity_m_per_s) = 1.0;
 
   // M v' = A P - FR(t, x) - CJ v - FF, with P a state (compressible oil) or

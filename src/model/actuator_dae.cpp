@@ -1,5 +1,7 @@
 #include "actuator_dae.hpp"
 
+#include "actuator_kernel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -94,8 +96,8 @@ bool ActuatorDae::residual_jacobian(Instant at, const double* y, double cj, bool
   // The signal chain's rows (and a compressible P12's) read y' - f: cj on the
   // diagonal, minus the ODE form's derivatives.
   const bool current_free = std::abs(ode_.unsaturated_current_A(at, y, v)) < p.current_limit_A;
-  ode_.signal_chain_jacobian(current_free, dq_dspool, dq_dpressure,
-                             [&](int row, int column, double value) { J(row, column) = -value; });
+  ActuatorKernel(ode_).signal_chain_jacobian(current_free, dq_dspool, dq_dpressure,
+                                             [&](int row, int column, double value) { J(row, column) = -value; });
   J(l.spool_m, l.spool_m) += cj;
   J(l.spool_velocity_m_per_s, l.spool_velocity_m_per_s) += cj;
   if (l.error_integral_m_s >= 0) J(l.error_integral_m_s, l.error_integral_m_s) += cj;

@@ -1,16 +1,9 @@
-// The actuator as the fixed-step loop sees it when its layout is one of the
-// six the model can have (which optional states there are: the integral
-// term, the jack's speed, the load pressure), known at compile time, and its
-// right-hand side has no call: held inputs, linear flow law.
-//
-// Why: a step of the paper's scheme is a chain of dependent operations, the
-// jack's speed into the force balance and back. Through a layout read at run
-// time the state lives in memory, and the chain waits twice a step for a store
-// to be forwarded to the next load; with every index a constant and the
-// right-hand side inlined, the loop's state stays in registers, as in a loop
-// written by hand for one configuration (bench/baselines/bare_fixed_step.cpp).
-// The arithmetic is the actuator's own (Actuator::rates_on), in the same
-// order: the trajectories are the same bit for bit.
+// The actuator as the fixed-step loop sees it: its equations
+// (src/model/actuator_kernel.hpp) inlined into the loop, on a layout known at
+// compile time where the inputs are held and the flow law linear (the loop's
+// state then stays in registers), else on the actuator's own layout. Either
+// way the arithmetic is the actuator's own, in the same order: the
+// trajectories are the same bit for bit as through its virtual interface.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "actuator_kernel.hpp"
 #include "frictionlab/actuator.hpp"
 
 namespace frictionlab {
@@ -25,18 +19,23 @@ namespace frictionlab {
 template <class Layout>
 class ActuatorOnLayout {
  public:
-  // The loop keeps a state of this many values in fixed-size local arrays.
-  static constexpr std::size_t constant_state_size = static_cast<std::size_t>(Layout::size);
+  // The loop keeps a state of this many values in fixed-size local arrays
+  // (0: the size is known at run time only).
+  static constexpr std::size_t constant_state_size = [] {
+    if constexpr (IsConstantActuatorLayout<Layout>::value) return static_cast<std::size_t>(Layout::size);
+    else return std::size_t{0};
+  }();
 
-  explicit ActuatorOnLayout(const Actuator& actuator) : actuator_(actuator) {}
+  ActuatorOnLayout(const Actuator& actuator, const Layout& layout)
+      : actuator_(actuator), kernel_(actuator), layout_(layout) {}
   // For what takes any system (the stability bound, the input corners, a
   // Jacobian by differences).
   operator const FrictionSystem&() const { return actuator_; }
 
-  static constexpr std::size_t state_size() { return constant_state_size; }
-  static constexpr bool has_inertia() { return Layout::velocity_m_per_s >= 0; }
-  static constexpr std::size_t position_index() { return static_cast<std::size_t>(Layout::position_m); }
-  static constexpr std::size_t velocity_index() { return static_cast<std::size_t>(Layout::velocity_m_per_s); }
+  std::size_t state_size() const { return static_cast<std::size_t>(layout_.size); }
+  bool has_inertia() const { return layout_.velocity_m_per_s >= 0; }
+  std::size_t position_index() const { return static_cast<std::size_t>(layout_.position_m); }
+  std::size_t velocity_index() const { return static_cast<std::size_t>(layout_.velocity_m_per_s); }
   static constexpr double surface_velocity_m_per_s() { return 0.0; }  // the jack's body does not move
 
   StateLayout state_layout() const { return actuator_.state_layout(); }
@@ -49,10 +48,10 @@ class ActuatorOnLayout {
   double stroke_limit_m() const { return actuator_.stroke_limit_m(); }
 
   [[gnu::always_inline]] double active_force_N(Instant at, const double* y) const {
-    return actuator_.active_force_on(layout_, at, y);
+    return kernel_.active_force_N(layout_, at, y);
   }
   [[gnu::always_inline]] void rates(Instant at, const double* y, double friction_N, double* dydt) const {
-    actuator_.rates_on(layout_, at, y, friction_N, dydt);
+    kernel_.rates(layout_, at, y, friction_N, dydt);
   }
   bool rates_jacobian(Instant at, const double* y, double* jacobian_column_major) const {
     return actuator_.rates_jacobian(at, y, jacobian_column_major);
@@ -60,17 +59,18 @@ class ActuatorOnLayout {
 
  private:
   const Actuator& actuator_;
+  ActuatorKernel kernel_;
   Layout layout_;
 };
 
 // Calls run(system) with the actuator on its own layout as a constant one
-// where its inputs are held and its flow law linear, else with the actuator
-// itself. SecondOrderOnly: the caller never runs the first-order jack (its
+// where its inputs are held and its flow law linear, else on its own layout
+// read at run time. SecondOrderOnly: the caller never runs the first-order jack (its
 // layouts are not compiled; such an actuator is refused).
 template <bool SecondOrderOnly = false, class Run>
 auto with_constant_layout(const Actuator& actuator, Run&& run) {
-  if (!actuator.held_inputs_linear_flow()) return run(actuator);
   const ActuatorLayout& l = actuator.layout();
+  if (!ActuatorKernel(actuator).held_inputs_linear_flow()) return run(ActuatorOnLayout<ActuatorLayout>(actuator, l));
   const bool integral = l.error_integral_m_s >= 0, second_order = l.velocity_m_per_s >= 0,
              compressible = l.load_pressure_Pa >= 0;
   auto on = [&](auto layout) {
@@ -80,7 +80,7 @@ auto with_constant_layout(const Actuator& actuator, Run&& run) {
         Layout::velocity_m_per_s != l.velocity_m_per_s || Layout::load_pressure_Pa != l.load_pressure_Pa ||
         Layout::size != l.size)
       throw std::logic_error("the actuator's layout is not the constant layout of its states");
-    return run(ActuatorOnLayout<Layout>(actuator));
+    return run(ActuatorOnLayout<Layout>(actuator, layout));
   };
   if (second_order) {
     if (integral) {
