@@ -57,13 +57,10 @@ frictionlab_layer(model USES support SOURCES
   src/model/system.cpp src/model/actuator_dae.cpp)
 # The integrators know nothing of friction: SUNDIALS and their own interface.
 frictionlab_layer(solvers USES support SOURCES
-  src/solvers/sundials_support.cpp src/solvers/cvode_integrator.cpp src/solvers/nordsieck_history.cpp
-  src/solvers/ida_integrator.cpp src/solvers/ida_history.cpp src/solvers/arkode_integrator.cpp)
+  src/solvers/sundials_support.cpp src/solvers/cvode_integrator.cpp src/solvers/ida_integrator.cpp
+  src/solvers/arkode_integrator.cpp)
 target_link_libraries(frictionlab_solvers PRIVATE SUNDIALS::cvode SUNDIALS::ida SUNDIALS::arkode
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
-# CVODE's interpolant is formed there with the operations CVodeGetDky uses, to
-# the bit: no fused multiply-adds, whatever -march a user builds with.
-set_source_files_properties(src/solvers/nordsieck_history.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 file(GLOB strategy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/strategies/*.cpp)
 frictionlab_layer(strategies USES support model solvers SOURCES ${strategy_sources})
 # Outputs written whole or not at all.

@@ -16,8 +16,6 @@ add_executable(frictionlab_tests
   test_dae_jacobian.cpp
   test_rates_jacobian.cpp
   test_integrator_layer.cpp
-  test_nordsieck_history.cpp
-  test_ida_history.cpp
   test_constant_layout.cpp
   test_fixed_step_seam.cpp
   test_smooth_friction.cpp

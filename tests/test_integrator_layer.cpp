@@ -213,53 +213,46 @@ TEST(IntegratorLayer, AGuardHeldAtZeroThatLeavesMidSegmentFiresWhereItLeaves) {
 }
 
 // A fine output grid is filled without asking the package for every sample:
-// on CVODE from its own history (the same bits as CVodeGetDky,
-// test_nordsieck_history.cpp), on IDA from the step's polynomial formed once
-// from its own history (the same polynomial, to round-off, test_ida_history.cpp).
+// the step's polynomial is read once (order + 1 calls, as Taylor
+// coefficients) and evaluated at each point; its samples are the package's
+// own interpolant to round-off.
 TEST(IntegratorLayer, SamplesOnAFineGridAreThePackagesOwnInterpolantWithoutAPackageCallEach) {
   for (const IntegratorFactory* make : {&kCvode, &kIda}) {
-    const bool cvode = make == &kCvode;
     ViscousOscillator problem;
     const std::unique_ptr<Integrator> integrator = (*make)(problem);
     double y0[2];
     problem.start(0.0, y0);
     integrator->restart(0.0, y0, {}, 1.0);
+    constexpr std::size_t grid_points_a_step = 50;
     double t_previous = 0.0, t = 0.0, worst = 0.0;
-    int steps = 0;
+    long steps = 0;
     while (t < 0.5) {
       integrator->step(1.0, t);
       ++steps;
-      // One sample a step is asked as a lone sample first (on IDA a later one
-      // would already come from the polynomial), at a point that moves across steps.
-      const double theta = 0.05 + 0.9 * std::fmod(0.618 * steps, 1.0);
+      // A lone sample, asked of the package, at a point that moves across steps.
+      const double theta = 0.05 + 0.9 * std::fmod(0.618 * static_cast<double>(steps), 1.0);
       const double at = t_previous + theta * (t - t_previous);
-      double asked[2], read[2];
+      double asked[2];
       integrator->expect_samples(1);
       integrator->interpolate(at, asked);
-      integrator->expect_samples(50);
-      // On IDA a step's first sample from its history is the package's own
-      // (it shows the history); the later ones are the polynomial's.
-      double first[2];
-      if (!cvode) integrator->interpolate(t_previous + 0.5 * theta * (t - t_previous), first);
-      integrator->interpolate(at, read);
-      for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(asked[i] - read[i]) / (1.0 + std::abs(asked[i])));
+      // Then the step's grid, the same point among them.
+      std::vector<double> times(grid_points_a_step), states(2 * grid_points_a_step);
+      for (std::size_t k = 0; k < grid_points_a_step; ++k)
+        times[k] = t_previous + (t - t_previous) * static_cast<double>(k) / grid_points_a_step;
+      times[grid_points_a_step / 2] = at;
+      integrator->expect_samples(grid_points_a_step);
+      integrator->interpolate_many(times.data(), grid_points_a_step, 2, states.data());
+      for (int i = 0; i < 2; ++i) {
+        const double read = states[2 * (grid_points_a_step / 2) + static_cast<std::size_t>(i)];
+        worst = std::max(worst, std::abs(asked[i] - read) / (1.0 + std::abs(asked[i])));
+      }
       t_previous = t;
     }
     EXPECT_GT(steps, 20);
-    if (cvode) {
-      // Both from the history, which the package was asked only to find.
-      EXPECT_EQ(worst, 0.0);
-      EXPECT_LE(integrator->interpolation_calls(), 10);
-    } else {
-      EXPECT_LT(worst, 1e-13);
-      // Two different evaluations differ in round-off somewhere: exactly equal
-      // everywhere would mean the polynomial was never read.
-      EXPECT_GT(worst, 0.0);
-      EXPECT_GE(integrator->interpolation_calls(), steps);
-      // The lone sample and the history's first: reading the polynomial as
-      // Taylor coefficients took order + 1 calls a step instead of one.
-      EXPECT_LE(integrator->interpolation_calls(), 2 * steps);
-    }
+    EXPECT_LT(worst, 1e-13);
+    // The lone samples, then order + 1 <= 6 calls a step for its 50 points.
+    EXPECT_GE(integrator->interpolation_calls(), steps);
+    EXPECT_LE(integrator->interpolation_calls(), 7 * steps);
   }
 }
 

@@ -2,6 +2,7 @@
 // its interpolant, so it delivers samples at exactly the times an observer asks.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <stdexcept>
@@ -117,30 +118,11 @@ class StateValues {
   double back() const { return data()[size_ - 1]; }
 
  private:
-  // Every sample of a grid comes through here. A copy of a size known at
-  // compile time is a few moves (GCC calls memmove for a copy of a size known
-  // only at run time): the actuator's state sizes are spelled out. Copied as
-  // doubles, not with memcpy: memcpy's stores may alias anything, so a
-  // recorder appending rows read its own end pointer again after each copy.
-  // Out of line, so that a row of the usual size saves no registers for it
-  // (a tenth of recording a sample).
-  [[gnu::noinline, gnu::cold]] void copy_to_heap(const double* values) {
+  void copy_to_heap(const double* values) {
     heap_.reset(new double[size_]);
     copy_in(values);
   }
-  void copy_in(const double* values) {
-    double* to = size_ > inline_capacity ? heap_.get() : inline_.data();
-    switch (size_) {
-      case 4: copy_fixed<4>(values, to); break;
-      case 5: copy_fixed<5>(values, to); break;
-      case 6: copy_fixed<6>(values, to); break;
-      default: std::copy(values, values + size_, to);
-    }
-  }
-  template <std::size_t N>
-  static void copy_fixed(const double* __restrict values, double* __restrict to) {
-    for (std::size_t i = 0; i < N; ++i) to[i] = values[i];
-  }
+  void copy_in(const double* values) { std::copy(values, values + size_, size_ > inline_capacity ? heap_.get() : inline_.data()); }
 
   std::size_t size_;
   // Only the first size_ values are ever written or read: a row is not
@@ -149,11 +131,11 @@ class StateValues {
   std::unique_ptr<double[]> heap_;  // more values than inline_capacity
 };
 
-// Large blocks come from the kernel already backed by memory (one call, not
-// a page fault per 4 KiB page as the rows are first written: on the
-// development VM each fault cost about 10 us, and a Figure 3 run's trajectory
-// rows faulted 1200 pages, more than its simulation took). Smaller blocks and
-// other systems: the standard allocator.
+// The rows' allocator. Large blocks come from the kernel already backed by
+// memory (one call, not a page fault per 4 KiB page as the rows are first
+// written: on a VM a fault is dear), and freed ones are kept for the next run;
+// smaller blocks and other systems: the standard allocator. What it buys is
+// in docs/performance.md.
 void* allocate_prefaulted(std::size_t bytes);
 void deallocate_prefaulted(void* block, std::size_t bytes);
 

@@ -1,7 +1,6 @@
 #include <cvode/cvode.h>
 
 #include "integrator.hpp"
-#include "nordsieck_history.hpp"
 #include "sundials_integrator.hpp"
 #include "sundials_support.hpp"
 
@@ -33,7 +32,6 @@ class CvodeIntegrator : public SundialsIntegrator {
         abstol_(n_, context_),
         matrix_(n_, context_),
         solver_(y_, matrix_, context_),
-        history_(n_, context_),
         memory_(CVodeCreate(CV_BDF, context_), CVodeFree),
         rtol_(settings.rtol),
         max_steps_(settings.max_steps),
@@ -41,9 +39,6 @@ class CvodeIntegrator : public SundialsIntegrator {
         max_convergence_failures_(settings.max_convergence_failures) {
     absolute_tolerances(settings, abstol_);
     check(N_VEnableFusedOps_Serial(y_, SUNTRUE), "N_VEnableFusedOps_Serial", Package::cvode, 0.0);
-    // Samples from CVODE's own history where it can (nordsieck_history.hpp):
-    // the same bits as CVodeGetDky, which is asked otherwise.
-    use_history(&history_);
   }
 
   void restart(double t, const double* y, const std::vector<int>& directions, double stop_time) override {
@@ -72,12 +67,10 @@ class CvodeIntegrator : public SundialsIntegrator {
     stop_time_ = stop_time;
     t_ = t;
     new_polynomial();
-    history_.forget();
   }
 
   Stop step(double next_output, double& t_reached) override {
     new_polynomial();
-    history_.new_step();
     const int flag = CVode(memory_.get(), next_output, y_, &t_, CV_ONE_STEP);
     counted_ = true;
     throw_callback_error("CVode", t_);
@@ -97,7 +90,6 @@ class CvodeIntegrator : public SundialsIntegrator {
   sundials::Vector y_, abstol_;
   sundials::DenseMatrix matrix_;
   sundials::DenseLinearSolver solver_;
-  NordsieckHistory history_;
   sundials::SolverMemory memory_;
   double rtol_;
   long max_steps_;

@@ -3,7 +3,6 @@
 
 #include <ida/ida.h>
 
-#include "ida_history.hpp"
 #include "integrator.hpp"
 #include "sundials_integrator.hpp"
 #include "sundials_support.hpp"
@@ -83,7 +82,6 @@ class IdaIntegrator : public SundialsIntegrator {
         matrix_(n_, context_),
         solver_(yy_, matrix_, context_),
         memory_(IDACreate(context_), IDAFree),
-        history_(n_, context_),
         rtol_(settings.rtol),
         max_steps_(settings.max_steps),
         max_error_test_failures_(settings.max_error_test_failures),
@@ -91,8 +89,6 @@ class IdaIntegrator : public SundialsIntegrator {
         analytic_jacobian_(settings.analytic_jacobian && problem.has_iteration_matrix()) {
     absolute_tolerances(settings, abstol_);
     for (std::size_t i = 0; i < n_; ++i) yp_.data()[i] = 0.0;
-    // Samples from IDA's own history where it can (ida_history.hpp), else the package.
-    use_history(&history_);
   }
 
   void restart(double t, const double* y, const std::vector<int>& directions, double stop_time) override {
@@ -132,7 +128,6 @@ class IdaIntegrator : public SundialsIntegrator {
     stop_time_ = stop_time;
     t_ = t;
     new_polynomial();
-    history_.restart(t);
   }
 
   Stop step(double next_output, double& t_reached) override {
@@ -141,7 +136,6 @@ class IdaIntegrator : public SundialsIntegrator {
     counted_ = true;
     throw_callback_error("IDASolve", t_);
     check(flag, "IDASolve", Package::ida, t_, &data_.solver_message);
-    history_.stepped(memory_.get());
     t_reached = t_;
     if (flag == IDA_ROOT_RETURN) return Stop::root;
     if (flag == IDA_TSTOP_RETURN) return Stop::stop_time;
@@ -160,7 +154,6 @@ class IdaIntegrator : public SundialsIntegrator {
   sundials::DenseMatrix matrix_;
   sundials::DenseLinearSolver solver_;
   sundials::SolverMemory memory_;
-  IdaHistory history_;
   double rtol_;
   long max_steps_;
   int max_error_test_failures_, max_convergence_failures_;

@@ -10,7 +10,6 @@
 
 #include "frictionlab/solver_error.hpp"
 #include "integrator.hpp"
-#include "sample_history.hpp"
 #include "sundials_support.hpp"
 #include "taylor_polynomial.hpp"
 
@@ -94,30 +93,19 @@ class SundialsIntegrator : public Integrator {
   // the step than that, or once as many have been asked directly (an event
   // located by bisection). Both evaluate the same polynomial: they differ by
   // round-off.
-  // A package's own history, where the integrator has one, comes first.
-  void expect_samples(std::size_t count) override {
-    expected_samples_ = static_cast<long>(count);
-    if (history_ != nullptr) history_->expect(count);
-  }
+  void expect_samples(std::size_t count) override { expected_samples_ = static_cast<long>(count); }
 
-  void interpolate(double t, double* y) override {
-    if (history_ != nullptr && history_->evaluate(memory(), &t, 1, y)) return;
-    package_sample(t, y);
-  }
+  void interpolate(double t, double* y) override { package_sample(t, y); }
 
-  // The same samples interpolate() gives one by one: from the history, or
-  // asked of the package until the polynomial is worth reading and from the
-  // polynomial after that.
+  // The same samples interpolate() gives one by one: asked of the package
+  // until the polynomial is worth reading, and from the polynomial after that.
   void interpolate_many(const double* times, std::size_t count, std::size_t size, double* states) override {
-    if (history_ != nullptr && history_->evaluate(memory(), times, count, states)) return;
     std::size_t i = 0;
     for (; i < count && !polynomial_read_; ++i) package_sample(times[i], states + i * size);
     if (i < count) polynomial_.evaluate_many(times + i, count - i, states + i * size);
   }
 
-  long interpolation_calls() const override {
-    return interpolation_calls_ + (history_ != nullptr ? history_->package_calls() : 0);
-  }
+  long interpolation_calls() const override { return interpolation_calls_; }
 
   std::vector<std::size_t> roots_found() override {
     std::vector<int> found(directions_.size(), 0);
@@ -148,8 +136,6 @@ class SundialsIntegrator : public Integrator {
   }
 
   virtual void* memory() const = 0;
-  // The package's own history (owned by the derived integrator), if it has one.
-  void use_history(SampleHistory* history) { history_ = history; }
 
   // Absolute tolerance of each unknown: the fraction of its typical size.
   static void absolute_tolerances(const IntegratorSettings& settings, sundials::Vector& abstol) {
@@ -246,7 +232,6 @@ class SundialsIntegrator : public Integrator {
   }
 
   SolverStats total_;
-  SampleHistory* history_ = nullptr;
   TaylorPolynomial polynomial_;  // the last step's, when polynomial_read_
   bool polynomial_read_ = false;
   int order_ = -1;  // of the last step's polynomial; -1: not asked yet
