@@ -119,47 +119,96 @@ std::vector<long> corner_steps(const FrictionSystem& system, double step_s, doub
 SolverError non_finite_state(const StateLayout& layout, std::size_t i, double t_s, double value,
                              bool beyond_stability_bound);
 
+// The layout the observer is told, the stability warning, and how many steps
+// the run takes: what the loop knows before its first step.
+struct RunPlan {
+  StateLayout layout;  // the system's states, then the scheme's own
+  long step_count;
+  std::vector<long> corner_steps;  // the step index from which each input corner applies
+};
+
+template <class System, class Scheme>
+RunPlan plan_run(const System& system, const Scheme& scheme, double step_s, double max_work_steps,
+                 Observer& observer, RunResult& result) {
+  RunPlan plan;
+  plan.layout = system.state_layout();
+  const std::vector<std::string> owned = scheme.owned_state_names();
+  plan.layout.names.insert(plan.layout.names.end(), owned.begin(), owned.end());
+  observer.begin(plan.layout);
+  if (scheme.explicit_update())
+    if (const StabilityWarning warning = stability_warning(system, step_s); !warning.text.empty()) {
+      result.warnings.push_back(warning.text);
+      result.beyond_stability_bound = warning.beyond_bound;
+    }
+  const double steps_needed = fixed_step_count(system.t_end_s(), step_s, max_work_steps);
+  plan.step_count = std::max(1L, static_cast<long>(steps_needed));
+  plan.corner_steps = corner_steps(system, step_s, steps_needed);
+  return plan;
+}
+
+// Where the run is on the observer's output grid. The next output time is
+// held in a local of the hot loop's (past the last, beyond any), so that the
+// loop does not reread the vector after every call it cannot see through.
+class OutputCursor {
+ public:
+  explicit OutputCursor(const std::vector<double>& wanted) : wanted_(wanted) {}
+  // No grid: a sample at every step.
+  bool every_step() const { return wanted_.empty(); }
+  bool more() const { return next_ < wanted_.size(); }
+  double next_s() const { return more() ? wanted_[next_] : std::numeric_limits<double>::infinity(); }
+  // The scheme's own interpolant at the grid points before t_next: states
+  // move linearly across the step; the first-order speed and the friction
+  // force are constant over it.
+  void record_step(Observer& observer, double t, double hk, double t_next, const double* y, const double* y_next,
+                   std::size_t n, int velocity_index, const FrictionDecision& decision, std::vector<double>& y_out) {
+    for (; more() && wanted_[next_] < t_next; ++next_) {
+      const double t_out = wanted_[next_];
+      const double theta = (t_out - t) / hk;
+      for (std::size_t i = 0; i < n; ++i) y_out[i] = y[i] + theta * (y_next[i] - y[i]);
+      const double v_out = velocity_index >= 0 ? y_out[static_cast<std::size_t>(velocity_index)] : decision.velocity_m_per_s;
+      observer.record({t_out, y_out.data(), n, v_out, decision.mode, decision.friction_N});
+    }
+  }
+
+ private:
+  const std::vector<double>& wanted_;
+  std::size_t next_ = 0;
+};
+
+// A state that is not finite ends the run as a failure, never a result.
+inline void check_finite(const StateLayout& layout, const double* y, std::size_t n, double t_s, bool beyond_bound) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(y[i])) throw non_finite_state(layout, i, t_s, y[i], beyond_bound);
+}
+
 // The loop; Size is the state's size where it is known at compile time (and
 // the scheme owns no state), else 0. With a constant size the state, the next
 // state and the rates are local arrays whose address the loop never hands to
 // a call it cannot see into, so the compiler can keep them in registers: the
 // observer is given a copy, the run's initial state comes through a copy.
+//
+// (Longer than the others: the quiet steps' inner loop and the state it
+// keeps in registers must stay in one function. Set-up, the output grid and
+// the failure check are named steps of their own above.)
 template <std::size_t Size, class System, class Scheme>
 RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer& observer, double max_work_steps) {
-  StateLayout layout = system.state_layout();
-  const std::vector<std::string> owned = scheme.owned_state_names();
-  layout.names.insert(layout.names.end(), owned.begin(), owned.end());
-  observer.begin(layout);
   RunResult result;
-  if (scheme.explicit_update())
-    if (const fixed_step::StabilityWarning warning = fixed_step::stability_warning(system, step_s);
-        !warning.text.empty()) {
-      result.warnings.push_back(warning.text);
-      result.beyond_stability_bound = warning.beyond_bound;
-    }
-
-  const bool second_order = system.has_inertia();
-  const std::size_t n = Size != 0 ? Size : layout.names.size();
+  const RunPlan plan = plan_run(system, scheme, step_s, max_work_steps, observer, result);
+  const std::size_t n = Size != 0 ? Size : plan.layout.names.size();
   scheme.set_size(n);
-  const std::size_t iv = system.velocity_index();
+  const int iv = system.has_inertia() ? static_cast<int>(system.velocity_index()) : -1;
   const StrokeStops stops(system);
   const double h = step_s;
   const double t_end = system.t_end_s();
-  const double steps_needed = fixed_step_count(t_end, h, max_work_steps);
-  const long step_count = std::max(1L, static_cast<long>(steps_needed));
-  const std::vector<long> jump_steps = fixed_step::corner_steps(system, h, steps_needed);
-  // What the hot loop compares each step is held in locals (the next corner's
-  // step, the next output time; past the last, beyond any), so that it does
-  // not reread the vectors after every call the compiler cannot see through.
+  const long step_count = plan.step_count;
+  const std::vector<long>& jump_steps = plan.corner_steps;
+  // The next corner's step in a local (past the last, beyond any), as the output time.
   constexpr long no_more_corners = std::numeric_limits<long>::max();
   std::size_t jumps_passed = 0;
   long next_jump_step = jump_steps.empty() ? no_more_corners : jump_steps[0];
-
-  const std::vector<double>& wanted = observer.output_times();
-  const bool every_step = wanted.empty();
-  std::size_t next_output = 0;
-  const double no_more_outputs = std::numeric_limits<double>::infinity();
-  double next_output_s = wanted.empty() ? no_more_outputs : wanted[0];
+  OutputCursor outputs(observer.output_times());
+  const bool every_step = outputs.every_step();
+  double next_output_s = outputs.next_s();
 
   constexpr std::size_t local_size = Size != 0 ? Size : 1;
   std::array<double, local_size> y_local{}, y_next_local{}, dydt_local{};
@@ -217,6 +266,19 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
     ++result.stats.steps;
     ++k_step;
   };
+  // The run's last sample, at t_end_s, which takes no step.
+  auto finish = [&] {
+    t = t_end;
+    pass_corners();
+    const FrictionDecision decision =
+        scheme.decide(system, Instant{t, static_cast<int>(jumps_passed)}, y, stop_side, dydt, result.stats.rhs_evals);
+    log_mode_change(decision, stop_side);
+    if (every_step || outputs.more())
+      observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+    result.final_state.assign(y, y + n);
+    result.final_velocity_m_per_s = decision.velocity_m_per_s;
+    result.final_mode = decision.mode;
+  };
 
   // The steps come in two kinds. A quiet step changes no mode, reaches no
   // output time, ends finite and is not the last (an input corner it passes
@@ -226,23 +288,7 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
   // register is the callee's to overwrite). Any other step leaves the inner
   // loop for the outer one, which logs its mode change, records its outputs
   // or reports its failure.
-  for (;;) {
-    if (k_step == step_count) {
-      t = t_end;
-      pass_corners();
-      const FrictionDecision decision =
-          scheme.decide(system, Instant{t, static_cast<int>(jumps_passed)}, y, stop_side, dydt, result.stats.rhs_evals);
-      log_mode_change(decision, stop_side);
-      if (every_step || next_output < wanted.size())
-        observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
-      result.final_state.resize(n);
-      #pragma GCC unroll 8
-      for (std::size_t i = 0; i < n; ++i) result.final_state[i] = y[i];
-      result.final_velocity_m_per_s = decision.velocity_m_per_s;
-      result.final_mode = decision.mode;
-      return result;
-    }
-
+  while (k_step < step_count) {
     FrictionDecision decision{};
     int stop_side_before = 0;
     bool finite = true;
@@ -259,7 +305,6 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
       stop_side_before = stop_side;
       stop_side = stops.clamp(y_next);
       scheme.end_step(decision, decision.velocity_m_per_s * stop_side > 0.0);
-      // A non-finite state is a failure, never a result (beyond the bound: the scheme diverged).
       // (The sum is finite unless a state is not, or all are near the largest double.)
       double sum = 0.0;
       for (std::size_t i = 0; i < n; ++i) sum += y_next[i];
@@ -273,24 +318,14 @@ RunResult run_loop(const System& system, Scheme& scheme, double step_s, Observer
     }
 
     log_mode_change(decision, stop_side_before);
-    if (!finite)
-      for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(y_next[i])) throw non_finite_state(layout, i, t_next, y_next[i], result.beyond_stability_bound);
-
-    if (every_step) {
-      observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
-    } else {
-      // The scheme's own interpolant: states move linearly across a step; the
-      // first-order speed and the friction force are constant over it.
-      for (; next_output_s < t_next; next_output_s = ++next_output < wanted.size() ? wanted[next_output] : no_more_outputs) {
-        const double theta = (next_output_s - t) / hk;
-        for (std::size_t i = 0; i < n; ++i) y_out[i] = y[i] + theta * (y_next[i] - y[i]);
-        const double v_out = second_order ? y_out[iv] : decision.velocity_m_per_s;
-        observer.record({next_output_s, y_out.data(), n, v_out, decision.mode, decision.friction_N});
-      }
-    }
+    if (!finite) check_finite(plan.layout, y_next, n, t_next, result.beyond_stability_bound);
+    if (every_step) observer.record({t, recordable(y), n, decision.velocity_m_per_s, decision.mode, decision.friction_N});
+    else outputs.record_step(observer, t, hk, t_next, y, y_next, n, iv, decision, y_out);
+    next_output_s = outputs.next_s();
     take_step(t_next);
   }
+  finish();
+  return result;
 }
 
 }  // namespace fixed_step
