@@ -207,6 +207,41 @@ double reference_excursion_m(const std::vector<double>& positions, double positi
   return std::max({*high - *low, std::abs(*high), std::abs(*low), position_scale_m});
 }
 
+// The run against its reference: position errors, events, the static
+// error, tracking at the reversals and, for a first-order row, the error
+// against the second-order reference. Returns the final position.
+double fill_accuracy(SweepRow& row, const RunSpec& spec, const TrajectoryRecorder& trajectory, const Reference& reference,
+                     ReferenceCache& cache) {
+  const std::vector<double> x = trajectory.positions();
+  const Metrics m = compare_to_reference(x, trajectory.events, reference.positions, reference.events);
+  row.err_linf_m = m.err_linf_m;
+  row.err_rms_m = m.err_rms_m;
+  row.err_final_m = m.err_final_m;
+  row.event_time_err_s = m.event_time_err_s;
+  row.events_matched = m.matched;
+  row.events_missed = m.missed;
+  row.events_spurious = m.spurious;
+  const double final_x = x.empty() ? NAN : x.back();
+  row.static_error_m = spec.system == SystemKind::actuator
+                           ? command_signal(spec.actuator).value_at(spec.actuator.t_end_s) - final_x
+                           : final_x;
+  const TrackingMetrics tracking = tracking_of(spec, trajectory.events);
+  row.stick_slip_transitions = tracking.stick_slip_transitions;
+  row.reversals = static_cast<long>(tracking.reversals.size());
+  row.lost_motion_mean_s = mean_lost_motion_s(tracking);
+  row.lost_motion_err_s = lost_motion_error_s(tracking, tracking_of(spec, reference.events));
+
+  if (const std::optional<RunSpec> second = true_response_of(spec)) {
+    try {
+      const auto true_response = cache.get(*second);
+      row.model_err_linf_m = compare_to_reference(x, {}, true_response->positions, {}).err_linf_m;
+    } catch (const std::exception&) {
+      // left empty: no second-order reference to compare with
+    }
+  }
+  return final_x;
+}
+
 }  // namespace
 
 SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, ReferenceCache& cache) {
@@ -257,33 +292,7 @@ SweepRow run_sweep_case(const SweepCase& sweep_case, const SweepConfig& config, 
   row.wall_runs = static_cast<int>(walls.size());
   row.stats = outcome.result.stats;
 
-  const std::vector<double> x = outcome.trajectory.positions();
-  const Metrics m = compare_to_reference(x, outcome.trajectory.events, reference->positions, reference->events);
-  row.err_linf_m = m.err_linf_m;
-  row.err_rms_m = m.err_rms_m;
-  row.err_final_m = m.err_final_m;
-  row.event_time_err_s = m.event_time_err_s;
-  row.events_matched = m.matched;
-  row.events_missed = m.missed;
-  row.events_spurious = m.spurious;
-  const double final_x = x.empty() ? NAN : x.back();
-  row.static_error_m = spec.system == SystemKind::actuator
-                           ? command_signal(spec.actuator).value_at(spec.actuator.t_end_s) - final_x
-                           : final_x;
-  const TrackingMetrics tracking = tracking_of(spec, outcome.trajectory.events);
-  row.stick_slip_transitions = tracking.stick_slip_transitions;
-  row.reversals = static_cast<long>(tracking.reversals.size());
-  row.lost_motion_mean_s = mean_lost_motion_s(tracking);
-  row.lost_motion_err_s = lost_motion_error_s(tracking, tracking_of(spec, reference->events));
-
-  if (const std::optional<RunSpec> second = true_response_of(spec)) {
-    try {
-      const auto true_response = cache.get(*second);
-      row.model_err_linf_m = compare_to_reference(x, {}, true_response->positions, {}).err_linf_m;
-    } catch (const std::exception&) {
-      // left empty: no second-order reference to compare with
-    }
-  }
+  const double final_x = fill_accuracy(row, spec, outcome.trajectory, *reference, cache);
   if (outcome.result.beyond_stability_bound)
     return ended(RunStatus::unstable, outcome.result.warnings.empty() ? "" : outcome.result.warnings.front());
   if (std::isnan(final_x)) return ended(RunStatus::unstable, "the position is not finite");

@@ -168,10 +168,10 @@ bool is_sweep_setting(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end() || method_parameter_named(name) != nullptr;
 }
 
-SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptions& parameters, int default_jobs) {
-  SweepConfig config;
-  config.jobs = default_jobs;
-  // The config file first, then the settings, then the parameters, whatever their order.
+namespace {
+
+// The sweep's own options (what it sweeps and how), the config file's first.
+void apply_sweep_settings(SweepConfig& config, const RunOptions& settings) {
   for (const auto& [name, value] : settings)
     if (name == "config") apply_sweep_config_file(config, value);
   for (const auto& [name, value] : settings) {
@@ -211,7 +211,10 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       throw InputError("sweep: unknown option '" + option + "'; see 'frictionlab sweep --help'");
     }
   }
-  auto has_system = [&](SystemKind k) { return std::find(config.systems.begin(), config.systems.end(), k) != config.systems.end(); };
+}
+
+// --set: a name pins it in every system that has it (both have the friction levels).
+void pin_sweep_parameters(SweepConfig& config, const RunOptions& parameters) {
   auto names_of = [](const std::vector<ParameterInfo>& infos) {
     std::vector<std::string> names;
     for (const auto& info : infos) names.push_back(info.name);
@@ -220,7 +223,6 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
   const std::vector<std::string> actuator_names = names_of(describe(config.actuator));
   const std::vector<std::string> oscillator_names = names_of(describe(config.oscillator));
   for (const auto& [name, value] : parameters) {
-    // A name pins it in every system that has it (both have the friction levels).
     const bool actuator = std::find(actuator_names.begin(), actuator_names.end(), name) != actuator_names.end();
     const bool oscillator = std::find(oscillator_names.begin(), oscillator_names.end(), name) != oscillator_names.end();
     if (!actuator && !oscillator) {
@@ -236,11 +238,16 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
     }
     if (oscillator) set_parameter(config.oscillator, name, value);
   }
+}
+
+// The lists not empty, the systems the sweep runs and its own numbers in their ranges, the cache folder made.
+void check_sweep_settings(const SweepConfig& config) {
   if (config.methods.empty()) throw InputError("--methods: at least one method is required");
   if (config.systems.empty()) throw InputError("--systems: at least one system is required");
   if (config.models.empty()) throw InputError("--models: at least one model is required");
   if (config.scenarios.empty()) throw InputError("--scenarios: at least one scenario is required");
   // Only the systems the sweep runs are held to their ranges.
+  auto has_system = [&](SystemKind k) { return std::find(config.systems.begin(), config.systems.end(), k) != config.systems.end(); };
   if (has_system(SystemKind::actuator)) validate(config.actuator);
   if (has_system(SystemKind::oscillator)) validate(config.oscillator);
   if (!(config.dt_out_s > 0.0) || !std::isfinite(config.dt_out_s))
@@ -260,7 +267,11 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       throw InputError("--cache: '" + config.cache_dir + "' is not a folder that can be made (" +
                        (ec ? ec.message() : std::string("not a directory")) + ")");
   }
-  // Every scenario's parameters with the pins, and every case's size, checked before any work.
+}
+
+// Every case's parameters, output size and step count, and every method,
+// rung and parameter value by the registry: checked before any work.
+void check_every_case(const SweepConfig& config) {
   for (const SweepCase& c : plan_sweep(config).cases) {
     const double t_end = c.spec.system == SystemKind::actuator ? c.spec.actuator.t_end_s : c.spec.oscillator.t_end_s;
     check_output_size(c.spec, t_end);
@@ -274,7 +285,6 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
   }
   check_positive("--masses", config.masses_kg);
   check_positive("--bulk-moduli", config.bulk_moduli_Pa, true);
-  // Every method, rung and parameter value is checked by the registry before any work.
   for (const auto& name : config.methods) {
     const MethodInfo& m = method_info(name);
     StrategySettings s;
@@ -293,7 +303,18 @@ SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptio
       }
     }
   }
+}
 
+}  // namespace
+
+SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptions& parameters, int default_jobs) {
+  SweepConfig config;
+  config.jobs = default_jobs;
+  // The config file first, then the settings, then the parameters, whatever their order.
+  apply_sweep_settings(config, settings);
+  pin_sweep_parameters(config, parameters);
+  check_sweep_settings(config);
+  check_every_case(config);
   return config;
 }
 
