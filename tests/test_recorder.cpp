@@ -49,44 +49,10 @@ TEST(Recorder, AFineGridRecordedTwiceReadsBackTheSamplesEachTime) {
   }
 }
 
-// A row keeps its state inline up to eight values and on the heap beyond;
-// only the values it holds are copied, by every way a row is copied or moved.
-TEST(Recorder, AStateOfAnySizeSurvivesCopiesMovesAndAssignments) {
-  for (std::size_t size : {std::size_t{1}, std::size_t{4}, std::size_t{5}, std::size_t{6}, std::size_t{7},
-                           std::size_t{8}, std::size_t{9}, std::size_t{13}}) {
-    std::vector<double> values(size);
-    for (std::size_t i = 0; i < size; ++i) values[i] = 0.5 + static_cast<double>(i) * (i % 2 ? -1.0 : 1.0);
-    auto holds = [&](const StateValues& s) {
-      ASSERT_EQ(s.size(), size);
-      for (std::size_t i = 0; i < size; ++i) EXPECT_EQ(s[i], values[i]) << "size " << size << ", value " << i;
-      EXPECT_EQ(s.end() - s.begin(), static_cast<long>(size));
-    };
-    const StateValues original(values.data(), size);
-    holds(original);
-    StateValues copied(original);
-    holds(copied);
-    StateValues moved(std::move(copied));
-    holds(moved);
-    const double other[2] = {9.0, 9.0};
-    StateValues assigned(other, 2);
-    assigned = original;
-    holds(assigned);
-    StateValues move_assigned(other, 2);
-    move_assigned = std::move(moved);
-    holds(move_assigned);
-    holds(original);
-    // Rows move when the recorder's table grows.
-    std::vector<StateValues> table;
-    for (int k = 0; k < 40; ++k) table.emplace_back(values.data(), size);
-    for (const StateValues& s : table) holds(s);
-  }
-}
-
 // A step's grid points reach an observer as one block; the recorder takes it
 // in one go. The rows must be those that recording each sample gives, for
 // every state size (the actuator's sizes are copied by their own code, others
-// by the general one, and more than eight values live on the heap), across
-// blocks that make the table grow.
+// by the general one), across blocks that make the table grow.
 TEST(Recorder, ABlockOfSamplesIsRecordedAsTheSameRowsAsItsSamplesOneByOne) {
   for (std::size_t size : {std::size_t{2}, std::size_t{4}, std::size_t{5}, std::size_t{6}, std::size_t{9}}) {
     TrajectoryRecorder by_block, one_by_one;

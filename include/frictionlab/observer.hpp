@@ -2,10 +2,7 @@
 // its interpolant, so it delivers samples at exactly the times an observer asks.
 #pragma once
 
-#include <algorithm>
-#include <array>
-#include <memory>
-#include <stdexcept>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -84,53 +81,6 @@ class Observer {
 // dt_out_s = 0 means every step (an empty grid).
 std::vector<double> output_grid(double t_end_s, double dt_out_s);
 
-// A sample's state values, held inline up to a size every system here fits
-// (the actuator's DAE form with a friction state included): a fine output grid
-// then costs no allocation per row.
-class StateValues {
- public:
-  static constexpr std::size_t inline_capacity = 8;
-  StateValues(const double* values, std::size_t size) : size_(size) {
-    if (size_ > inline_capacity) copy_to_heap(values);
-    else copy_in(values);
-  }
-  StateValues(const StateValues& other) : StateValues(other.data(), other.size_) {}
-  StateValues(StateValues&& other) noexcept : size_(other.size_), heap_(std::move(other.heap_)) {
-    if (size_ <= inline_capacity) copy_in(other.inline_.data());
-  }
-  StateValues& operator=(StateValues other) noexcept {
-    size_ = other.size_;
-    heap_ = std::move(other.heap_);
-    if (size_ <= inline_capacity) copy_in(other.inline_.data());
-    return *this;
-  }
-  ~StateValues() = default;
-
-  std::size_t size() const { return size_; }
-  const double* data() const { return size_ > inline_capacity ? heap_.get() : inline_.data(); }
-  const double* begin() const { return data(); }
-  const double* end() const { return data() + size_; }
-  double operator[](std::size_t i) const { return data()[i]; }
-  double at(std::size_t i) const {
-    if (i >= size_) throw std::out_of_range("StateValues::at: index " + std::to_string(i) + " >= size " + std::to_string(size_));
-    return data()[i];
-  }
-  double back() const { return data()[size_ - 1]; }
-
- private:
-  void copy_to_heap(const double* values) {
-    heap_.reset(new double[size_]);
-    copy_in(values);
-  }
-  void copy_in(const double* values) { std::copy(values, values + size_, size_ > inline_capacity ? heap_.get() : inline_.data()); }
-
-  std::size_t size_;
-  // Only the first size_ values are ever written or read: a row is not
-  // zeroed before its state is copied in.
-  std::array<double, inline_capacity> inline_;
-  std::unique_ptr<double[]> heap_;  // more values than inline_capacity
-};
-
 // The rows' allocator. Large blocks come from the kernel already backed by
 // memory (one call, not a page fault per 4 KiB page as the rows are first
 // written: on a VM a fault is dear), and freed ones are kept for the next run;
@@ -175,12 +125,12 @@ class TrajectoryRecorder : public Observer {
               {sample.velocity_m_per_s, sample.mode, sample.friction_N}) {}
     Row(double t, const double* values, std::size_t size, const ContactSample& contact)
         : t_s(t),
-          state(values, size),
+          state(values, values + size),
           velocity_m_per_s(contact.velocity_m_per_s),
           mode(contact.mode),
           friction_N(contact.friction_N) {}
     double t_s;
-    StateValues state;
+    std::vector<double> state;
     double velocity_m_per_s;
     FrictionMode mode;
     double friction_N;

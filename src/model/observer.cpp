@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "unrolled_sizes.hpp"
 
 // Under AddressSanitizer every block comes from operator new, which it guards.
 #if defined(__has_feature)
@@ -150,31 +149,13 @@ void TrajectoryRecorder::record(const Sample& sample) {
   rows.emplace_back(sample);
 }
 
-namespace {
-
-// A block's rows, the state size a constant where it is the actuator's (so
-// that a row's copy is a few moves, unrolled_sizes.hpp). Flattened: the
-// vector's append is otherwise a call per row, which GCC no longer inlines
-// once there are four loops of it.
-template <class Rows, std::size_t Size>
-[[gnu::flatten]] void append_rows(Rows& rows, const SampleBlock& block) {
-  // The block's fields in locals: a row's stores could alias them as far as
-  // the compiler knows (its size is a size_t too), and they were read again
-  // for every row.
-  const std::size_t count = block.count, n = Size != 0 ? Size : block.state_size;
-  const double *t = block.t_s, *states = block.states;
-  const ContactSample* contact = block.contact;
-  for (std::size_t i = 0; i < count; ++i) rows.emplace_back(t[i], states + i * n, n, contact[i]);
-}
-
-}  // namespace
-
 void TrajectoryRecorder::record_block(const SampleBlock& block) {
   // Grown as emplace_back would grow it (reserving just enough at each block
   // would reallocate at every one).
   if (rows.capacity() - rows.size() < block.count)
     rows.reserve(std::max(rows.size() + block.count, 2 * rows.capacity()));
-  with_state_size(block.state_size, [&](auto size) { append_rows<decltype(rows), decltype(size)::value>(rows, block); });
+  for (std::size_t i = 0; i < block.count; ++i)
+    rows.emplace_back(block.t_s[i], block.states + i * block.state_size, block.state_size, block.contact[i]);
 }
 
 }  // namespace frictionlab
