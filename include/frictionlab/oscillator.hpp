@@ -10,7 +10,7 @@ namespace frictionlab {
 
 // Final, with its right-hand side inline: the fixed-step loop runs it as its
 // own type, with the state in registers, as it runs the actuator on a
-// constant layout (docs/performance.md, fifth round).
+// constant layout (docs/performance.md).
 class Oscillator final : public FrictionSystem {
  public:
   static constexpr std::size_t constant_state_size = 2;

@@ -119,7 +119,7 @@ double CoulombHybrid::velocity(const HybridMode& mode, Instant when, const doubl
 HybridProblem::View CoulombHybrid::view(double t, const double* y) const {
   // Every sample of the grid asks it: sliding on the second-order jack, the
   // commonest case, is two loads. The other cases are out of line, so that
-  // this one does not pay their register saves (26 -> 8 instructions).
+  // this one does not pay their register saves.
   if (second_order_ && mode_.friction != FrictionMode::stuck)
     return {y[iv_], mode_.friction, coulomb_.slip_force(mode_.friction)};
   return view_computed(t, y);

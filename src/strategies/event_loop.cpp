@@ -80,8 +80,8 @@ class ChatterGuard {
 
 // The first time not before t in the sorted [first, last): searched by
 // doubling from first, then bisection, since a step usually holds the next few
-// dozen of a grid's points (a scan cost 5 instructions a point on Figure 3's
-// grid, a bisection over the whole grid 13 probes a step).
+// dozen of a grid's points (cheaper than a scan of them, or a bisection over
+// the whole grid).
 std::vector<double>::const_iterator first_not_before(std::vector<double>::const_iterator first,
                                                      std::vector<double>::const_iterator last, double t) {
   std::ptrdiff_t below = 0, span = 1;  // first[below] < t throughout

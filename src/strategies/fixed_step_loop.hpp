@@ -7,9 +7,9 @@
 //
 // The loop is one template over the system and the scheme types, so that in
 // the hot loop neither is a virtual call: a FixedStepStrategy runs it on the
-// Actuator directly (a final class) and on any other FrictionSystem through
-// its interface. (Through virtual calls the loop cost 35 ns a step against 17
-// ns for a bare loop of the same scheme: bench/bench_baselines.cpp.)
+// actuator's equations inlined (actuator_on_layout.hpp), on the oscillator as
+// its own type, and on any other FrictionSystem through its interface (what
+// that costs a step: docs/performance.md).
 #pragma once
 
 #include <algorithm>
@@ -94,7 +94,7 @@ class FixedStepScheme {
       double next = y[i] + h * dydt[i];
       // Kept scalar: the rates were just stored one double at a time, and a
       // vectorised load of two of them cannot be forwarded from those stores
-      // (a stall of about 10 cycles, a sixth of the step: 27 -> 23 ns).
+      // (a stall on the step's chain of dependent operations).
 #if defined(__GNUC__)
       asm("" : "+x"(next));
 #endif
