@@ -71,12 +71,13 @@ target_link_libraries(frictionlab_run PRIVATE nlohmann_json::nlohmann_json)
 # The studies: Figure 3, the sweep (its journal and reference cache), the scenarios.
 frictionlab_layer(harness USES support files run SOURCES
   src/harness/figure3.cpp src/harness/sweep.cpp src/harness/scenario_runs.cpp src/harness/sweep_metrics.cpp
-  src/harness/sweep_config.cpp src/harness/sweep_journal.cpp src/harness/reference_cache.cpp)
-target_link_libraries(frictionlab_harness PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  src/harness/sweep_journal.cpp src/harness/reference_cache.cpp)
+target_link_libraries(frictionlab_harness PRIVATE nlohmann_json::nlohmann_json)
 # Options, config files, the files written (CSV, JSON, atomically), progress.
 frictionlab_layer(io USES support files run SOURCES
   src/io/trajectory_csv.cpp src/io/config.cpp src/io/options.cpp src/io/progress.cpp
-  src/io/streaming_run.cpp src/io/summaries.cpp src/io/study_json.cpp src/io/environment.cpp)
+  src/io/streaming_run.cpp src/io/summaries.cpp src/io/study_json.cpp src/io/environment.cpp
+  src/io/sweep_config.cpp src/io/toml_file.cpp)
 target_link_libraries(frictionlab_io PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
   SUNDIALS::cvode)
 target_compile_definitions(frictionlab_io PRIVATE FRICTIONLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

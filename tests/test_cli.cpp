@@ -2,6 +2,8 @@
 // and a non-zero exit, and no output file appears.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <filesystem>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -271,6 +273,37 @@ TEST(Cli, AnOutputThroughASymbolicLinkReplacesTheFileItNamesAndKeepsTheLink) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header.rfind("t_s,x_m", 0), 0u) << header;
+}
+
+// A dangling link (its file not made yet) is written through, creating the
+// file it names, as a shell's redirection does; the link stays a link.
+TEST(Cli, AnOutputThroughADanglingLinkCreatesTheFileItNames) {
+  const std::string target = temp("dangling_target.csv"), link = temp("dangling.csv");
+  std::remove(link.c_str());
+  std::remove(target.c_str());
+  ASSERT_EQ(symlink(target.c_str(), link.c_str()), 0);
+  const Outcome o = cli("simulate --set t_end_s=0.01 --out " + link + " --stats " + temp("dangling.json"));
+  ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
+  char buffer[4096] = {};
+  ASSERT_GT(readlink(link.c_str(), buffer, sizeof buffer - 1), 0) << "the link must stay a link";
+  std::ifstream in(target);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t_s,x_m", 0), 0u) << "the file the link names holds the trajectory: " << header;
+}
+
+// A config given as a FIFO (bash's --config <(...)) is read as a stream.
+TEST(Cli, AConfigFromAPipeIsReadLikeAFile) {
+  const std::string fifo = temp("config.fifo"), stats = temp("fifo_config.json");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo) << "jack_mass_kg = 2.5\n"; });
+  const Outcome o = cli("simulate --set t_end_s=0.01 --config " + fifo + " --stats " + stats);
+  writer.join();
+  ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
+  std::ifstream in(stats);
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"jack_mass_kg\": 2.5"), std::string::npos) << json.substr(0, 400);
 }
 
 TEST(Cli, AnOutputToAStreamIsWrittenToItNeverRenamedOver) {

@@ -226,6 +226,10 @@ TEST(TableCommand, ABadTableIsRefusedNamingTheFileTheRowAndTheProblem) {
             std::string::npos);
   EXPECT_NE(table_error("").find("is empty"), std::string::npos);
   EXPECT_EQ(table_error("t_s,command_m\r\n0,0\r\n1,1\r\n"), "");  // CRLF is fine
+  // A spreadsheet's UTF-8 byte-order mark is not part of the header (as TOML takes it).
+  EXPECT_EQ(table_error("\xEF\xBB\xBFt_s,command_m\n0,0\n1,1\n"), "");
+  // Anywhere else it is: a header cell is then not the expected one.
+  EXPECT_NE(table_error("t_s,\xEF\xBB\xBF" "command_m\n0,0\n1,1\n").find("row 1: the header is"), std::string::npos);
   try {
     read_input_table("load_table_file", "/nonexistent/load.csv", "load_N");
     ADD_FAILURE() << "a missing file was read";

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "frictionlab/parameter_table.hpp"
+#include "frictionlab/options.hpp"
 #include "frictionlab/sweep.hpp"
 #include "reference_cache.hpp"
 #include "sweep_journal.hpp"

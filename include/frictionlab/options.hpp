@@ -45,6 +45,11 @@ bool is_figure3_setting(const std::string& name);
 // jobs, cache, a method parameter's axis by its name; parameters pin either
 // system's parameters. Every method, rung and parameter value is checked.
 SweepConfig sweep_config_from_options(const RunOptions& settings, const RunOptions& parameters, int default_jobs);
+// Reads a TOML sweep config: keys systems, scenarios, models, methods, masses, bulk_moduli,
+// fixed_steps, rtols (arrays; "inf" for incompressible), one array per method
+// parameter by its name (e.g. karnopp_band_m_per_s), repeats, jobs, dt_out_s,
+// reference_rtol, cache_dir, and a [parameters] table with the contract's names.
+void apply_sweep_config_file(SweepConfig& config, const std::string& path);
 bool is_sweep_setting(const std::string& name);
 
 // scenarios: scenarios, methods (comma lists), model, step_s, rtol, atol,

@@ -61,12 +61,6 @@ std::vector<double> ladder_of(const SweepConfig& config, const MethodInfo& metho
 // The values a method parameter takes under this config.
 std::vector<double> axis_of(const SweepConfig& config, const MethodParameter& parameter);
 
-// Reads a TOML sweep config: keys systems, scenarios, models, methods, masses, bulk_moduli,
-// fixed_steps, rtols (arrays; "inf" for incompressible), one array per method
-// parameter by its name (e.g. karnopp_band_m_per_s), repeats, jobs, dt_out_s,
-// reference_rtol, cache_dir, and a [parameters] table with the contract's names.
-void apply_sweep_config_file(SweepConfig& config, const std::string& path);
-
 // One unit of work: a pure function of these settings (its reference included).
 // spec.scenario: the scenario's name (empty for the oscillator); the rung of
 // the method's accuracy knob and the method's own parameters: spec.settings.

@@ -52,6 +52,19 @@ void forget(int slot) {
   if (slot >= 0) slot_used[slot].store(false);
 }
 
+// The file a chain of symbolic links ends on, whether or not it exists.
+std::string link_target(const std::string& path, const std::string& what) {
+  fs::path at = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(at, ec))) return fs::weakly_canonical(at, ec).string();
+    const fs::path next = fs::read_symlink(at, ec);
+    if (ec) throw InputError(what + ": cannot resolve the link '" + path + "': " + ec.message());
+    at = next.is_absolute() ? next : at.parent_path() / next;
+  }
+  throw InputError(what + ": cannot resolve the link '" + path + "': too many levels of links");
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path, std::string what)
@@ -62,11 +75,11 @@ AtomicFile::AtomicFile(std::string path, std::string what)
   if (fs::is_directory(target)) throw InputError(what_ + ": '" + path_ + "' is a directory; a file path is required");
   // Not a regular file (a FIFO, a device, /dev/stdout): write to it as it is.
   streaming_ = fs::exists(target) && !fs::is_regular_file(target);
-  // A symbolic link to a (possibly new) regular file: replace the file it names, keep the link.
+  // A symbolic link to a regular file, or to none yet (a dangling link):
+  // write the file it names, as a shell's redirection does, and keep the link.
   destination_ = path_;
   if (!streaming_ && fs::is_symlink(fs::symlink_status(path_, ec))) {
-    destination_ = fs::weakly_canonical(path_, ec).string();
-    if (ec) throw InputError(what_ + ": cannot resolve the link '" + path_ + "': " + ec.message());
+    destination_ = link_target(path_, what_);
   }
   // Unique to this host and process: ranks of an MPI job on several nodes
   // may write into one shared folder, with the same process ids.

@@ -3,6 +3,8 @@
 
 #include <toml++/toml.h>
 
+#include "toml_file.hpp"
+
 #include "frictionlab/io.hpp"
 #include "frictionlab/options.hpp"
 #include "frictionlab/parameter_table.hpp"
@@ -11,18 +13,7 @@
 namespace frictionlab {
 
 std::vector<std::pair<std::string, ConfigValue>> read_config(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError("--config '" + path + "': is a directory, not a TOML file");
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& error) {
-    std::ostringstream s;
-    s << "--config '" << path << "': " << error.description();
-    if (error.source().begin.line > 0)
-      s << " (line " << error.source().begin.line << ", column " << error.source().begin.column << ")";
-    throw InputError(s.str());
-  }
+  const toml::table table = read_toml_file("--config", path);
   std::vector<std::pair<std::string, ConfigValue>> entries;
   for (const auto& [key, node] : table) {
     const std::string name(key.str());

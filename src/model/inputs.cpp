@@ -96,6 +96,8 @@ std::vector<InputPoint> read_input_table(const std::string& field, const std::st
   bool header_seen = false;
   while (std::getline(in, line)) {
     ++row;
+    // A UTF-8 byte-order mark, as spreadsheet programs write, is not part of the header.
+    if (row == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string text = trimmed(line);
     if (text.empty()) continue;
     const std::vector<std::string> cells = cells_of(text);

@@ -5,7 +5,9 @@
 #include <toml++/toml.h>
 
 #include "frictionlab/parameter_table.hpp"
+#include "frictionlab/options.hpp"
 #include "frictionlab/sweep.hpp"
+#include "toml_file.hpp"
 
 namespace frictionlab {
 namespace {
@@ -67,15 +69,7 @@ std::string method_parameter_names() {
 }  // namespace
 
 void apply_sweep_config_file(SweepConfig& c, const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError("--config '" + path + "': is a directory, not a TOML file");
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& error) {
-    throw InputError("--config '" + path + "': " + std::string(error.description()) + " (line " +
-                     std::to_string(error.source().begin.line) + ")");
-  }
+  const toml::table table = read_toml_file("--config", path);
   for (const auto& [key_view, node] : table) {
     const std::string key(key_view.str());
     const toml::array* array = node.as_array();
