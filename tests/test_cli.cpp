@@ -566,10 +566,15 @@ TEST(Cli, AJournalThatIsNoRegularFileOrHasCrlfIsRefusedInOneLine) {
   std::filesystem::remove_all(dir + "/s.csv.partial");
   // A whole run's journal, as if saved with CRLF line ends, resumed.
   const std::string journal = dir + "/s.csv.partial";
-  std::ofstream(journal) << "frictionlab sweep journal v2 0 1 cases\r\n0\tok\t0\toscillator\r\n";
+  std::ofstream(journal) << "frictionlab sweep journal v3 0 1 cases\r\n0\tok\t0\toscillator\r\n";
   o = cli(sweep + " --resume");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(line_count(o.stderr_text), 1) << o.stderr_text;
   EXPECT_EQ(o.stderr_text.find('\r'), std::string::npos) << "the CR shown escaped";
   EXPECT_NE(o.stderr_text.find("\\x0d"), std::string::npos) << o.stderr_text;
+  // A journal an older frictionlab wrote is refused as such, not as another sweep's.
+  std::ofstream(journal) << "frictionlab sweep journal v2 0 1 cases\n0\tok\t0\toscillator\n";
+  o = cli(sweep + " --resume");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.stderr_text.find("was written by another frictionlab"), std::string::npos) << o.stderr_text;
 }

@@ -23,7 +23,7 @@ class CoulombWithWork final : public FixedStepScheme {
   std::vector<std::string> owned_state_names() const { return {"friction_work_J"}; }
   void initial_owned_state(double* owned) const { owned[0] = 0.0; }
   template <class System>
-  FrictionDecision decide(const System& system, Instant at, const double* y, bool, double* dydt,
+  FrictionDecision decide(const System& system, Instant at, const double* y, int stop_side, double* dydt,
                           long& rhs_evals) {
     const CoulombFriction coulomb = system.friction();
     const double v = y[system.velocity_index()];
@@ -31,9 +31,8 @@ class CoulombWithWork final : public FixedStepScheme {
     if (v != 0.0) {
       d = {coulomb.dynamic_N * sgn(v), v, slip_mode_for(v)};
     } else {
-      const double active = system.active_force_N(at, y);
-      d = {std::clamp(active, -coulomb.static_N, coulomb.static_N), v,
-           coulomb.holds(active) ? FrictionMode::stuck : slip_mode_for(active)};
+      const CoulombFriction::AtRest rest = coulomb.at_rest(system.active_force_N(at, y), stop_side);
+      d = {rest.friction_N, v, rest.mode};
     }
     system.rates(at, y, d.friction_N, dydt);
     ++rhs_evals;

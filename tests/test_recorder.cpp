@@ -51,8 +51,7 @@ TEST(Recorder, AFineGridRecordedTwiceReadsBackTheSamplesEachTime) {
 
 // A step's grid points reach an observer as one block; the recorder takes it
 // in one go. The rows must be those that recording each sample gives, for
-// every state size (the actuator's sizes are copied by their own code, others
-// by the general one), across blocks that make the table grow.
+// every state size, across blocks that make the table grow.
 TEST(Recorder, ABlockOfSamplesIsRecordedAsTheSameRowsAsItsSamplesOneByOne) {
   for (std::size_t size : {std::size_t{2}, std::size_t{4}, std::size_t{5}, std::size_t{6}, std::size_t{9}}) {
     TrajectoryRecorder by_block, one_by_one;

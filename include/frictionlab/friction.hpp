@@ -21,7 +21,7 @@ inline FrictionMode slip_mode_for(double direction) {
 // A contact at rest against a stroke end (stop_side +1 upper, -1 lower; 0:
 // inside the stroke) stays pressed onto it while the force on it pushes into
 // the stop, whatever its size: the stop takes it.
-inline bool presses_into_stop(int stop_side, double force_N) { return force_N * stop_side > 0.0; }
+inline bool presses_into_stop(double force_N, int stop_side) { return force_N * stop_side > 0.0; }
 
 struct CoulombFriction {
   double static_N;   // FSJ: the largest force a stuck contact holds
@@ -40,7 +40,7 @@ struct CoulombFriction {
   }
   // At rest it also holds any push into a stop it sits against.
   bool holds_at_rest(double active_force_N, int stop_side) const {
-    return holds(active_force_N) || presses_into_stop(stop_side, active_force_N);
+    return holds(active_force_N) || presses_into_stop(active_force_N, stop_side);
   }
   // The Coulomb law on a contact at rest, as a fixed step applies it: friction
   // takes up the active force to FSJ; the contact stays stuck where it holds,

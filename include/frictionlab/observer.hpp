@@ -119,7 +119,7 @@ class TrajectoryRecorder : public Observer {
 
   struct Row {
     // Built from a sample where it is stored (record's emplace_back: no
-    // temporary row moved in and destroyed, a third of a sample's recording).
+    // temporary row moved in and destroyed).
     explicit Row(const Sample& sample)
         : Row(sample.t_s, sample.state, sample.state_size,
               {sample.velocity_m_per_s, sample.mode, sample.friction_N}) {}

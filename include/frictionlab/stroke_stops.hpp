@@ -18,6 +18,8 @@ class StrokeStops {
   // The cause of the mode change a stop brings (ModeEvent::cause).
   static constexpr const char* cause = "end_stop";
 
+  // Holds the system by reference: it must outlive the stops.
+  explicit StrokeStops(const FrictionSystem&& system) = delete;
   explicit StrokeStops(const FrictionSystem& system)
       : system_(&system),
         limit_m_(system.stroke_limit_m()),

@@ -11,6 +11,10 @@
 
 namespace frictionlab {
 
+// How every journal this frictionlab writes starts; the format's version
+// changes when what a line holds does.
+constexpr const char* kJournalFormat = "frictionlab sweep journal v3 ";
+
 std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const ReferenceCache& cache) {
   std::string identity;
   for (const SweepCase& c : cases) {
@@ -21,7 +25,7 @@ std::string sweep_fingerprint(const std::vector<SweepCase>& cases, const Referen
   }
   // v3: every number exact (v2 had the settings and the parameters as printed).
   std::ostringstream s;
-  s << "frictionlab sweep journal v3 " << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
+  s << kJournalFormat << std::hex << fnv1a(identity) << std::dec << ' ' << cases.size() << " cases";
   return s.str();
 }
 
@@ -189,6 +193,10 @@ SweepJournal::SweepJournal(const std::string& path, const std::vector<SweepCase>
     // (A journal holding only its first line, cut short before its newline,
     // holds no rows: it is started afresh.)
     if (in && std::getline(in, first) && !in.eof()) {
+      if (first != header && first.rfind(kJournalFormat, 0) != 0)
+        throw InputError("--resume: '" + path + "' was written by another frictionlab (its first line is '" +
+                         shown(first, 200) + "', this one writes '" + kJournalFormat +
+                         "...'); run without --resume to start again");
       if (first != header)
         throw InputError("--resume: '" + path + "' is the journal of another sweep (other cases or settings: '" +
                          shown(first, 200) + "', this one is '" + header +

@@ -269,8 +269,8 @@ void check_sweep_settings(const SweepConfig& config) {
   }
 }
 
-// Every case's parameters, output size and step count, and every method,
-// rung and parameter value by the registry: checked before any work.
+// Every case's output size and step count, and every method, rung and
+// parameter value by the registry: checked before any work.
 void check_every_case(const SweepConfig& config) {
   for (const SweepCase& c : plan_sweep(config).cases) {
     const double t_end = c.spec.system == SystemKind::actuator ? c.spec.actuator.t_end_s : c.spec.oscillator.t_end_s;

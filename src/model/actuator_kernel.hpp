@@ -2,7 +2,8 @@
 // the actuator's own (ActuatorLayout, read at run time) or a
 // ConstantActuatorLayout equal to it. The one transcription of each equation
 // of docs/model.md sections 1 and 4; Actuator's overrides call it on their
-// layout, the fixed-step loop on a constant one (src/strategies/actuator_on_layout.hpp).
+// layout, and the fixed-step loop inlines it, on a constant layout where it
+// can and on the run-time one elsewhere (src/strategies/actuator_on_layout.hpp).
 //
 // Why a layout known at compile time: a step of the paper's scheme is a chain
 // of dependent operations, the jack's speed into the force balance and back.

@@ -25,7 +25,6 @@
 #define FRICTIONLAB_PREFAULT 1
 #endif
 
-
 namespace frictionlab {
 
 const char* to_string(FrictionMode mode) {

@@ -1,5 +1,7 @@
 #include "frictionlab/tracking.hpp"
 
+#include "frictionlab/stroke_stops.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,7 +13,7 @@ TrackingMetrics tracking_metrics(const std::vector<InputSignal::Reversal>& rever
   TrackingMetrics m;
   m.reversals = reversals;
   for (const ModeEvent& e : events)
-    if ((e.from == FrictionMode::stuck || e.to == FrictionMode::stuck) && e.cause != "end_stop")
+    if ((e.from == FrictionMode::stuck || e.to == FrictionMode::stuck) && e.cause != StrokeStops::cause)
       ++m.stick_slip_transitions;
   for (std::size_t r = 0; r < reversals.size(); ++r) {
     const double from = reversals[r].t_s;

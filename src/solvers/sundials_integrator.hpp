@@ -129,8 +129,7 @@ class SundialsIntegrator : public Integrator {
     data_.scales = settings.scales;
     // get_dky forms its result with N_VLinearCombination on this vector: fused,
     // that is one loop instead of a scale and a linear sum per history vector
-    // (the same operations in the same order). The packages' own vectors keep
-    // their defaults.
+    // (the same operations in the same order).
     sundials::check(N_VEnableLinearCombination_Serial(interpolated_, SUNTRUE), "N_VEnableLinearCombination_Serial",
                     calls_.package, 0.0);
   }

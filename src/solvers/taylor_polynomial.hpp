@@ -45,8 +45,7 @@ class TaylorPolynomial {
   // At count times, into count rows of n values.
   void evaluate_many(const double* times, std::size_t count, double* y) const {
     // Unrolled for the sizes of the actuator's state as well as the orders
-    // BDF uses: a sample of the grid costs a third less. Chosen once for all
-    // the times: the choice cost as much as the sum.
+    // BDF uses (unrolled_sizes.hpp), chosen once for all the times.
     with_state_size(n_, [&](auto size) {
       with_bdf_order(order_, [&](auto order) {
         constexpr std::size_t constant_size = decltype(size)::value;

@@ -103,7 +103,7 @@ class KikuuweScheme final : public FixedStepScheme {
 
     const double slip = y[iv] - surface;
     const double holding = -(slip + a[iv]) / c[iv];  // FF*: the force that stops it in this step
-    const bool pinned = presses_into_stop(stop_side_, holding);
+    const bool pinned = presses_into_stop(holding, stop_side_);
     double friction = 0.0;
     FrictionMode mode = FrictionMode::stuck;
     if (slip == 0.0) {

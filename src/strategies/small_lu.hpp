@@ -1,7 +1,7 @@
 // LU with partial pivoting of a small dense matrix, without the overhead of a
 // dynamic-size library factorisation: kikuuwe-fixed factors a 4x4 to 6x6
-// matrix every step, and Eigen's PartialPivLU<MatrixXd> with its triangular
-// solves was half of that step (docs/performance.md). The elimination is
+// matrix every step, and a dynamic-size factorisation's overhead would be
+// much of that step. The elimination is
 // Eigen's for small sizes, in its order (unblocked, the first largest pivot);
 // the substitutions are column-oriented as Eigen's but multiply by the pivots'
 // reciprocals, which moves kikuuwe-fixed's results by round-off (at most
@@ -28,7 +28,7 @@
 namespace frictionlab {
 
 // Sizes: Size is the matrix's order where it is known when compiling (the
-// loops then unroll; a 4x4 step of kikuuwe-fixed costs a third less), 0 where
+// loops then unroll), 0 where
 // it is only known at run time. Both run the same operations in the same order.
 class SmallLu {
  public:

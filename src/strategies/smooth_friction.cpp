@@ -65,7 +65,7 @@ void SmoothFrictionProblem::start(double t, double* y) {
   system_.initial_state(y);
   law_.initial_state(y + n_);
   const int side = stops_.side_of(y);
-  enter(side != 0 && y[iv_] == 0.0 && presses_into_stop(side, net_force(t, y)) ? side : 0);
+  enter(side != 0 && y[iv_] == 0.0 && presses_into_stop(net_force(t, y), side) ? side : 0);
 }
 
 HybridProblem::Jump SmoothFrictionProblem::fire(std::size_t guard, double t, double* y) {
@@ -81,7 +81,7 @@ HybridProblem::Jump SmoothFrictionProblem::fire(std::size_t guard, double t, dou
   stops_.land(side, {t, segment_}, y);
   // Held if the net force pushes it into the stop; else it turns there at once
   // (a guard starting on its firing side would never fire).
-  const bool held = presses_into_stop(side, net_force(t, y));
+  const bool held = presses_into_stop(net_force(t, y), side);
   enter(held ? side : 0);
   return {true, true, {t, before, held ? FrictionMode::stuck : slip_mode_for(-side), StrokeStops::cause}};
 }

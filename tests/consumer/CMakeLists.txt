@@ -2,6 +2,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(frictionlab_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(frictionlab 0.1 REQUIRED CONFIG)
+find_package(frictionlab 0.2 REQUIRED CONFIG)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE frictionlab::frictionlab)
