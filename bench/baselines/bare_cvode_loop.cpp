@@ -85,6 +85,9 @@ int roots(sunrealtype, N_Vector yv, sunrealtype* g, void* data) {
 
 }  // namespace
 
+// (One function on purpose: the baseline is written the way SUNDIALS' own C
+// examples are, as a careful engineer would write it by hand, with nothing of
+// the library's structure.)
 BareCvodeCounts bare_cvode_loop(const BareActuator& a, double rtol, double atol_fraction,
                                 const std::vector<double>& output_times, std::vector<double>& out) {
   SUNContext ctx = nullptr;

@@ -26,6 +26,7 @@ namespace {
 AccuracyKnob fixed_step_knob() { return {"step_s", "h", {1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8}}; }
 AccuracyKnob tolerance_knob() { return {"rtol", "rtol", {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}}; }
 
+// (Long: it is the table itself, one block a method, read top to bottom.)
 std::vector<MethodInfo> build_registry() {
   std::vector<MethodInfo> list;
   {
