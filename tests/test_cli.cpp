@@ -540,6 +540,30 @@ TEST(Cli, AnEmptyOutputPathIsRefusedNotTakenForNone) {
   }
 }
 
+// A command table given as a FIFO is read once, where --set names it, as
+// simulate reads it: the sweep re-read it for every scenario and blocked on
+// the second open (timeout's exit 124 here).
+TEST(Cli, ASweepReadsACommandTableFromAPipeOnce) {
+  const std::string dir = temp("fifo_table_dir");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/command.fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo) << "t_s,command_m\n0,0\n0.005,0\n0.0051,0.01\n0.02,0.01\n"; });
+  const Outcome o = run_shell("timeout 30 " + std::string(FRICTIONLAB_CLI) +
+                                  " sweep --systems actuator --scenarios figure3-step,sine-tracking --models second-order"
+                                  " --methods event-cvode --masses 1 --bulk-moduli inf --rtols 1e-6 --jobs 1"
+                                  " --set t_end_s=0.02 --set command_shape=table --set command_table_file=" + fifo +
+                                  " --out " + dir + "/s.csv",
+                              temp("fifo_table.txt"));
+  writer.join();
+  EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
+  std::ifstream in(dir + "/s.csv");
+  long lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 3) << "a header and one row per scenario";
+}
+
 // A journal path that is not a regular file is refused at once, in one line:
 // a FIFO blocked --resume for ever, a folder drew a false "is replaced" note
 // before its error. A journal saved with CRLF line ends is refused in one
