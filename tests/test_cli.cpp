@@ -260,6 +260,16 @@ TEST(Cli, ANonFiniteStateIsAFailureNamingTheTimeAndTheStateNeverAResult) {
   EXPECT_FALSE(exists(stats));
 }
 
+// The link is still a link, and the file it names holds the trajectory.
+void expect_written_through(const std::string& link, const std::string& target) {
+  char buffer[4096] = {};
+  ASSERT_GT(readlink(link.c_str(), buffer, sizeof buffer - 1), 0) << "the link must stay a link";
+  std::ifstream in(target);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t_s,x_m", 0), 0u) << "the file the link names holds the trajectory: " << header;
+}
+
 TEST(Cli, AnOutputThroughASymbolicLinkReplacesTheFileItNamesAndKeepsTheLink) {
   const std::string target = temp("link_target.csv"), link = temp("link.csv");
   std::remove(link.c_str());
@@ -267,12 +277,7 @@ TEST(Cli, AnOutputThroughASymbolicLinkReplacesTheFileItNamesAndKeepsTheLink) {
   ASSERT_EQ(symlink(target.c_str(), link.c_str()), 0);
   const Outcome o = cli("simulate --out " + link + " --stats " + temp("link.json"));
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
-  char buffer[4096] = {};
-  ASSERT_GT(readlink(link.c_str(), buffer, sizeof buffer - 1), 0) << "the link must stay a link";
-  std::ifstream in(target);
-  std::string header;
-  std::getline(in, header);
-  EXPECT_EQ(header.rfind("t_s,x_m", 0), 0u) << header;
+  expect_written_through(link, target);
 }
 
 // A dangling link (its file not made yet) is written through, creating the
@@ -284,12 +289,7 @@ TEST(Cli, AnOutputThroughADanglingLinkCreatesTheFileItNames) {
   ASSERT_EQ(symlink(target.c_str(), link.c_str()), 0);
   const Outcome o = cli("simulate --set t_end_s=0.01 --out " + link + " --stats " + temp("dangling.json"));
   ASSERT_EQ(o.exit_code, 0) << o.stderr_text;
-  char buffer[4096] = {};
-  ASSERT_GT(readlink(link.c_str(), buffer, sizeof buffer - 1), 0) << "the link must stay a link";
-  std::ifstream in(target);
-  std::string header;
-  std::getline(in, header);
-  EXPECT_EQ(header.rfind("t_s,x_m", 0), 0u) << "the file the link names holds the trajectory: " << header;
+  expect_written_through(link, target);
 }
 
 // A config given as a FIFO (bash's --config <(...)) is read as a stream.

@@ -46,23 +46,38 @@ using Layout = std::tuple<bool, bool, bool>;  // integral term, second-order jac
 
 class EveryLayout : public ::testing::TestWithParam<std::tuple<const char*, Layout>> {};
 
-TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
-  const auto& [method, layout] = GetParam();
+// The actuator with the states a layout has: the integral term, compressible oil.
+ActuatorParameters with_states_of(const Layout& layout) {
   const auto& [integral, second_order, compressible] = layout;
   ActuatorParameters p;
   p.jack_mass_kg = 1.0;
   p.t_end_s = 0.05;
   if (integral) p.integral_gain_A_per_m_s = 200.0;
   if (compressible) p.bulk_modulus_Pa = 1e9;
-  p.load_force_N = 2000.0;  // a held load, so that the force balance has every term
-  const Actuator actuator(p, second_order ? JackModel::second_order : JackModel::first_order);
-  ASSERT_TRUE(ActuatorKernel(actuator).held_inputs_linear_flow());
+  return p;
+}
+
+// The method on the actuator as the loop runs it, and through its interface:
+// the same run bit for bit.
+frictionlab::testing::Run expect_the_loop_runs_the_interfaces_arithmetic(const char* method, const Actuator& actuator,
+                                                                          double step_s) {
   StrategySettings settings;
-  settings.step_s = compressible ? 1e-7 : 1e-6;
+  settings.step_s = step_s;
   const auto strategy = make_strategy(method, settings);
   const auto direct = frictionlab::testing::run(*strategy, actuator, 1e-4);
   const auto general = frictionlab::testing::run(*strategy, frictionlab::testing::ThroughTheInterface(actuator), 1e-4);
   expect_identical_runs(direct, general);
+  return direct;
+}
+
+TEST_P(EveryLayout, TheConstantLayoutRunsTheSameArithmeticAsTheRunTimeOne) {
+  const auto& [method, layout] = GetParam();
+  const auto& [integral, second_order, compressible] = layout;
+  ActuatorParameters p = with_states_of(layout);
+  p.load_force_N = 2000.0;  // a held load, so that the force balance has every term
+  const Actuator actuator(p, second_order ? JackModel::second_order : JackModel::first_order);
+  ASSERT_TRUE(ActuatorKernel(actuator).held_inputs_linear_flow());
+  expect_the_loop_runs_the_interfaces_arithmetic(method, actuator, compressible ? 1e-7 : 1e-6);
 }
 
 // Every layout each scheme runs: the six the model has for borello-fixed (a
@@ -84,12 +99,8 @@ std::vector<std::tuple<const char*, Layout>> layouts_each_scheme_runs() {
 // equations on its run-time layout, the same arithmetic again.
 TEST_P(EveryLayout, TheRunTimeLayoutInlinedRunsTheSameArithmeticAsTheInterface) {
   const auto& [method, layout] = GetParam();
-  const auto& [integral, second_order, compressible] = layout;
-  ActuatorParameters p;
-  p.jack_mass_kg = 1.0;
-  p.t_end_s = 0.05;
-  if (integral) p.integral_gain_A_per_m_s = 200.0;
-  if (compressible) p.bulk_modulus_Pa = 1e9;
+  const bool second_order = std::get<1>(layout);
+  ActuatorParameters p = with_states_of(layout);
   p.command_shape = CommandShape::sine;
   p.command_amplitude_m = 0.01;
   p.command_frequency_Hz = 40.0;
@@ -99,12 +110,8 @@ TEST_P(EveryLayout, TheRunTimeLayoutInlinedRunsTheSameArithmeticAsTheInterface) 
   if (second_order) p.flow_law = FlowLaw::orifice;  // (the first-order jack is linear only)
   const Actuator actuator(p, second_order ? JackModel::second_order : JackModel::first_order);
   ASSERT_FALSE(ActuatorKernel(actuator).held_inputs_linear_flow());
-  StrategySettings settings;
-  settings.step_s = 1e-7;  // inside every scheme's stability bound with the orifice law
-  const auto strategy = make_strategy(method, settings);
-  const auto direct = frictionlab::testing::run(*strategy, actuator, 1e-4);
-  const auto general = frictionlab::testing::run(*strategy, frictionlab::testing::ThroughTheInterface(actuator), 1e-4);
-  expect_identical_runs(direct, general);
+  // (1e-7 s: inside every scheme's stability bound with the orifice law.)
+  const auto direct = expect_the_loop_runs_the_interfaces_arithmetic(method, actuator, 1e-7);
   EXPECT_GT(direct.result.stats.events, 0);  // the sine makes it stick and slip
 }
 

@@ -1,5 +1,6 @@
 #include "frictionlab/parameter_table.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -357,11 +358,10 @@ std::vector<ParameterValue> number_values(const P& p, const std::vector<Field<P>
 
 std::vector<ParameterValue> parameter_values(const ActuatorParameters& p) {
   auto out = number_values(p, actuator_fields());
-  out.push_back({"flow_law", std::nullopt, p.flow_law == FlowLaw::linear ? "linear" : "orifice"});
-  out.push_back({"command_shape", std::nullopt, to_string(p.command_shape)});
-  out.push_back({"command_table_file", std::nullopt, p.command_table_file});
-  out.push_back({"load_shape", std::nullopt, to_string(p.load_shape)});
-  out.push_back({"load_table_file", std::nullopt, p.load_table_file});
+  // The text parameters as describe() writes them (the numbers are exact above).
+  for (const ParameterInfo& info : describe(p))
+    if (std::find(kActuatorTextFields.begin(), kActuatorTextFields.end(), info.name) != kActuatorTextFields.end())
+      out.push_back({info.name, std::nullopt, info.current});
   return out;
 }
 
